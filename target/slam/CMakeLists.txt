@@ -4,6 +4,7 @@ icam_firmware_library(icam_target_slam
   clustering.cpp
   line_fit.cpp
   split_merge.cpp
+  wall_ends.cpp
   orthogonal_fit.cpp
   motion_estimate.cpp
   line_map.cpp

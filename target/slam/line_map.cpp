@@ -60,10 +60,40 @@ bool LineMap::mergeable(const MapLine& a, const MapLine& b, const SlamParams& pa
   return gap < params.map_merge_gap_m;
 }
 
-void LineMap::absorb(MapLine& into, const MapLine& other, bool extend) {
+namespace {
+
+// The wall-end flag of one end after a merge: the end that reaches farther decides; ends
+// within end_merge_m of each other are the same end, real if either saw it as real.
+// (The extent itself still takes the farther one, within end_merge_m too.)
+// `outward` is -1 for from (smaller is farther), +1 for to.
+uint8_t merged_end(float into_m, bool into_end, float other_m, bool other_end, float outward,
+                   bool extend, float same_m, uint8_t flag) {
+  // Without a known extent the other line's ends are only predicted: they change nothing.
+  if (!extend) return into_end ? flag : 0;
+  const float beyond_m = (other_m - into_m) * outward;  // > 0: other reaches farther
+  bool real = into_end;
+  if (fabsf(beyond_m) <= same_m) {
+    real = into_end || other_end;
+  } else if (beyond_m > 0.0f) {
+    real = other_end;  // the wall goes on past the old end
+  }
+  return real ? flag : 0;
+}
+
+}  // namespace
+
+void LineMap::absorb(MapLine& into, const MapLine& other, const SlamParams& params, bool extend) {
   const float wa = static_cast<float>(into.points > 0 ? into.points : 1);
   const float wb = static_cast<float>(other.points > 0 ? other.points : 1);
   into.offset_m = (into.offset_m * wa + other.offset_m * wb) / (wa + wb);
+  const uint8_t ends = static_cast<uint8_t>(
+      merged_end(into.from_m, (into.wall_ends & kFromIsWallEnd) != 0, other.from_m,
+                 (other.wall_ends & kFromIsWallEnd) != 0, -1.0f, extend, params.end_merge_m,
+                 kFromIsWallEnd) |
+      merged_end(into.to_m, (into.wall_ends & kToIsWallEnd) != 0, other.to_m,
+                 (other.wall_ends & kToIsWallEnd) != 0, 1.0f, extend, params.end_merge_m,
+                 kToIsWallEnd));
+  into.wall_ends = ends;
   if (extend && other.from_m < into.from_m) into.from_m = other.from_m;
   if (extend && other.to_m > into.to_m) into.to_m = other.to_m;
   const uint32_t sum = static_cast<uint32_t>(into.points) + other.points;
@@ -116,7 +146,7 @@ Integration LineMap::integrate(const MapLine& line, const SlamParams& params, bo
   }
   if (best >= 0) {
     MapLine& m = lines_[static_cast<uint16_t>(best)];
-    absorb(m, line, extent_known);
+    absorb(m, line, params, extent_known);
     dirty_[best] = true;
     note_updated(m.id);
     return Integration::kMerged;
@@ -145,7 +175,7 @@ uint16_t LineMap::optimise(const SlamParams& params) {
       // The line with more points survives (keeps its id); the other is removed.
       const uint16_t keep = lines_[i].points >= lines_[j].points ? i : j;
       const uint16_t drop = keep == i ? j : i;
-      absorb(lines_[keep], lines_[drop]);
+      absorb(lines_[keep], lines_[drop], params);
       dirty_[keep] = true;
       note_updated(lines_[keep].id);
       note_removed(lines_[drop].id);

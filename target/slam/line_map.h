@@ -56,7 +56,7 @@ class LineMap {
 
  private:
   static bool mergeable(const MapLine& a, const MapLine& b, const SlamParams& params);
-  static void absorb(MapLine& into, const MapLine& other, bool extend = true);
+  static void absorb(MapLine& into, const MapLine& other, const SlamParams& params, bool extend = true);
   uint16_t allocate_id();
   void note_updated(uint16_t id);
   void note_removed(uint16_t id);

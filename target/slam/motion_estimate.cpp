@@ -12,6 +12,7 @@ struct Window {
   float mean_m = 0.0f;
   float weight_m = 0.0f;   // all candidates in the window
   float support_m = 0.0f;  // each new line counted once
+  float offset_weight_m = 0.0f;  // of weight_m, from line offsets (not wall ends)
   uint16_t lines = 0;
 };
 
@@ -25,6 +26,7 @@ Window window_at(const Candidates& c, float centre, float half_width) {
   for (const Candidate& k : c) {
     if (fabsf(k.position_m - centre) > half_width) continue;
     w.weight_m += k.weight_m;
+    if (!k.wall_end) w.offset_weight_m += k.weight_m;
     sum += k.weight_m * k.position_m;
     if (static_cast<int32_t>(k.line) != last_line) {
       w.support_m += last_line_weight;
@@ -62,12 +64,38 @@ AxisEstimate estimate_axis(const AxisQuery& q, const OrthoLines& lines, const Ma
       if (fabsf(position - q.last_across_m) > q.bound_m) continue;
       const float weight = min_f(l.length_m(), m.length_m());
       if (!(weight > 0.0f)) continue;
-      if (!scratch.push_back(Candidate{position, weight, i})) {
+      if (!scratch.push_back(Candidate{position, weight, i, false})) {
         est.candidates_full = true;
         break;
       }
     }
     if (est.candidates_full) break;
+  }
+  // Wall ends: lines along the measured axis whose real ends match real ends of the same
+  // wall in the map (same offset, placed by the prediction across them).
+  if (params.end_weight_m > 0.0f && !est.candidates_full) {
+    for (uint16_t i = 0; i < lines.size(); ++i) {
+      const OrthoLine& l = lines[i];
+      if (l.axis == q.line_axis || l.wall_ends == 0) continue;
+      const float offset = l.offset_m + q.predicted_along_m;
+      for (uint16_t j = 0; j < map_count; ++j) {
+        const MapLine& m = map[j];
+        if (m.axis == q.line_axis || (m.wall_ends & l.wall_ends) == 0) continue;
+        if (!(fabsf(m.offset_m - offset) < params.end_offset_tolerance_m)) continue;
+        for (uint8_t end = kFromIsWallEnd; end <= kToIsWallEnd; end = static_cast<uint8_t>(end << 1)) {
+          if ((m.wall_ends & l.wall_ends & end) == 0) continue;
+          const float position = end == kFromIsWallEnd ? m.from_m - l.from_m : m.to_m - l.to_m;
+          if (fabsf(position - q.last_across_m) > q.bound_m) continue;
+          if (!scratch.push_back(Candidate{position, params.end_weight_m, i, true})) {
+            est.candidates_full = true;
+            break;
+          }
+          ++est.end_candidates;
+        }
+        if (est.candidates_full) break;
+      }
+      if (est.candidates_full) break;
+    }
   }
   est.candidates = static_cast<uint16_t>(scratch.size());
   if (scratch.empty()) return est;
@@ -94,6 +122,7 @@ AxisEstimate estimate_axis(const AxisQuery& q, const OrthoLines& lines, const Ma
   if (w.support_m >= params.min_support_m && w.weight_m > 0.0f) {
     est.constrained = true;
     est.position_m = w.mean_m;
+    est.ends_only = !(w.offset_weight_m > 0.0f);
   }
   return est;
 }

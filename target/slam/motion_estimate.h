@@ -8,7 +8,9 @@
 // match uses every map line, the oldest included: when the vehicle comes back to a place
 // mapped long ago, those lines pull the pose back (loop closing). An axis whose winning
 // support is below min_support_m is not measured: it keeps its prediction, so a long
-// featureless corridor does not turn noise into motion along it.
+// featureless corridor does not turn noise into motion along it. Lines along the axis add
+// candidates where their real wall ends (wall_ends.h) match the map's: in a corridor the
+// ends of its side walls are what measures the position along it.
 #pragma once
 #include <stdint.h>
 
@@ -24,6 +26,10 @@ struct AxisEstimate {
   float position_m = 0.0f;  // the predicted one when not constrained
   float support_m = 0.0f;   // length of new lines agreeing with the winner
   uint16_t candidates = 0;
+  uint16_t end_candidates = 0;  // of them, from matched wall ends
+  // The winner rests on wall ends alone (no line across the axis agreed): a position fix
+  // good to the beam spacing, too coarse to difference into a velocity.
+  bool ends_only = false;
   uint16_t matched_lines = 0;  // new lines agreeing with the winner
   bool candidates_full = false;  // more candidates than kMaxCandidates (the rest ignored)
 };
@@ -32,7 +38,8 @@ struct AxisQuery {
   Axis line_axis = Axis::kX;   // lines parallel to this axis; they measure the other one
   float last_across_m = 0.0f;  // last estimated position across the lines
   float predicted_across_m = 0.0f;
-  float predicted_along_m = 0.0f;  // position along the lines (places their extents)
+  float predicted_along_m = 0.0f;  // position along the lines (places their extents, and
+                                   // the offsets of the lines whose ends are matched)
   float bound_m = 0.0f;            // largest possible move since the last estimate
 };
 
@@ -40,6 +47,7 @@ struct Candidate {
   float position_m;
   float weight_m;
   uint16_t line;  // index of the new line
+  bool wall_end;  // from matched wall ends (else from the offsets of a line pair)
 };
 using Candidates = icam::FixedVector<Candidate, kMaxCandidates>;
 

@@ -5,6 +5,7 @@
 namespace icam::slam {
 namespace {
 constexpr float kSecondsPerMillisecond = 0.001f;
+constexpr float kMetresPerMillimetre = 0.001f;
 constexpr uint32_t kBackwardsMs = 0x80000000u;
 
 // The velocity is bounded by what the vehicle can do (a tiny dt must not make it huge).
@@ -32,6 +33,9 @@ void OrthoSlam::reset(Pose2 start) {
 StepResult OrthoSlam::step(const Scan& scan, float yaw_rad, uint32_t now_ms, bool update_map) {
   StepResult r;
 
+  // The first scan after reset() is taken at the given start pose: both axes are known.
+  const bool first_step = !has_last_;
+
   // Time since the last scan (wrap-safe difference of the millisecond clock; a difference
   // above 2^31 ms means the clock went backwards).
   float dt_s = 0.0f;
@@ -48,7 +52,8 @@ StepResult OrthoSlam::step(const Scan& scan, float yaw_rad, uint32_t now_ms, boo
   const PreprocessStats pre = preprocess(yaw_ok ? scan : kEmptyScan, yaw_rad, params_, points_);
   const ClusterStats cl = cluster_points(points_, params_, clusters_);
   const SplitMergeStats sm = split_and_merge(points_, clusters_, params_, lines_);
-  const OrthoFitStats of = orthogonal_fit(points_, lines_, params_, ortho_);
+  const float reach_m = static_cast<float>(scan.range_max_mm) * kMetresPerMillimetre;
+  const OrthoFitStats of = orthogonal_fit(points_, lines_, params_, ortho_, reach_m > 0.0f ? reach_m : INFINITY);
   r.valid_points = pre.valid_points;
   r.dropped_points = yaw_ok ? pre.dropped_points : scan.count;
   r.yaw_rejected = !yaw_ok;
@@ -95,10 +100,11 @@ StepResult OrthoSlam::step(const Scan& scan, float yaw_rad, uint32_t now_ms, boo
     // its constant-velocity prediction).
     const float g = params_.velocity_gain;
     const float vmax = params_.max_speed_mps;
-    if (ex.constrained) {
+    // A fix by wall ends alone moves the pose but does not teach the velocity.
+    if (ex.constrained && !ex.ends_only) {
       vx_mps_ = clamp_speed(vx_mps_ + g * ((next.x_m - pose_.x_m) / dt_s - vx_mps_), vmax);
     }
-    if (ey.constrained) {
+    if (ey.constrained && !ey.ends_only) {
       vy_mps_ = clamp_speed(vy_mps_ + g * ((next.y_m - pose_.y_m) / dt_s - vy_mps_), vmax);
     }
   }
@@ -115,6 +121,8 @@ StepResult OrthoSlam::step(const Scan& scan, float yaw_rad, uint32_t now_ms, boo
   r.matched_y = ey.matched_lines;
   r.support_x_m = ex.support_m;
   r.support_y_m = ey.support_m;
+  r.end_candidates_x = ex.end_candidates;
+  r.end_candidates_y = ey.end_candidates;
 
   // 7. Map update: the scan's lines placed by the estimated pose.
   if (update_map) {
@@ -128,8 +136,11 @@ StepResult OrthoSlam::step(const Scan& scan, float yaw_rad, uint32_t now_ms, boo
       m.from_m = o.from_m + along;
       m.to_m = o.to_m + along;
       m.points = o.points;
-      // Along an X line runs x: its extent is known only when x was measured.
-      const bool along_measured = o.axis == Axis::kX ? ex.constrained : ey.constrained;
+      // Along an X line runs x: its extent is known only when x was measured (or at the
+      // start, where the pose is given). Its wall ends are kept only then: an end placed by
+      // a prediction would later pull the pose to the prediction's error.
+      const bool along_measured = first_step || (o.axis == Axis::kX ? ex.constrained : ey.constrained);
+      m.wall_ends = along_measured ? o.wall_ends : 0;
       switch (map_.integrate(m, params_, along_measured || params_.extend_when_unmeasured)) {
         case Integration::kMerged: ++r.lines_merged; break;
         case Integration::kAdded: ++r.lines_added; break;

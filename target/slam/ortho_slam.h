@@ -35,6 +35,9 @@ struct StepResult {
   uint16_t matched_y = 0;  // new lines parallel to x agreeing on the y estimate
   float support_x_m = 0.0f;
   float support_y_m = 0.0f;
+  // Candidates from matched wall ends (lines along the axis), for x and for y.
+  uint16_t end_candidates_x = 0;
+  uint16_t end_candidates_y = 0;
   // x was measured (by lines parallel to y); false: x is the prediction. Same for y.
   bool x_constrained = false;
   bool y_constrained = false;

@@ -7,10 +7,11 @@
 namespace icam::slam {
 
 OrthoFitStats orthogonal_fit(const ScanPoints& points, const ScanLines& lines,
-                             const SlamParams& params, OrthoLines& out) {
+                             const SlamParams& params, OrthoLines& out, float sensor_reach_m) {
   OrthoFitStats stats;
   out.clear();
-  for (const FittedLine& line : lines) {
+  for (uint16_t k = 0; k < lines.size(); ++k) {
+    const FittedLine& line = lines[k];
     const uint16_t n = line.points.size();
     if (n < params.line_min_points || line.length_m() < params.line_min_length_m) {
       ++stats.too_small;
@@ -45,6 +46,14 @@ OrthoFitStats orthogonal_fit(const ScanPoints& points, const ScanLines& lines,
     o.from_m = lo;
     o.to_m = hi;
     o.points = n;
+    // Real wall ends, from scan order (first/last point) to along order (from/to).
+    const ScanLineEnds ends = wall_ends(points, lines, k, params, sensor_reach_m);
+    const Point2& first = points[line.points.begin];
+    const float t_first = o.axis == Axis::kX ? first.x_m : first.y_m;
+    const bool first_is_from = (t_first - lo) <= (hi - t_first);
+    const bool from_end = first_is_from ? ends.first_is_wall_end : ends.last_is_wall_end;
+    const bool to_end = first_is_from ? ends.last_is_wall_end : ends.first_is_wall_end;
+    o.wall_ends = static_cast<uint8_t>((from_end ? kFromIsWallEnd : 0) | (to_end ? kToIsWallEnd : 0));
     if (!out.push_back(o)) break;  // cannot happen: out has the capacity of lines
     ++stats.kept;
   }

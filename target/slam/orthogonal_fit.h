@@ -4,6 +4,7 @@
 // number of points (SlamParams::tolerance_*, the paper's fig. 7): a short line's direction
 // is noisy, a long one's is not, so a long line far off an axis is really slanted.
 #pragma once
+#include <math.h>
 #include <stdint.h>
 
 #include "protocol/common/fixed_vector.h"
@@ -11,6 +12,7 @@
 #include "target/slam/preprocess.h"
 #include "target/slam/slam_params.h"
 #include "target/slam/split_merge.h"
+#include "target/slam/wall_ends.h"
 
 namespace icam::slam {
 
@@ -22,6 +24,7 @@ struct OrthoLine {
   float from_m = 0.0f;    // along the axis, from_m <= to_m
   float to_m = 0.0f;
   uint16_t points = 0;
+  uint8_t wall_ends = 0;  // kFromIsWallEnd | kToIsWallEnd (wall_ends.h)
 
   float length_m() const { return to_m - from_m; }
 };
@@ -34,7 +37,10 @@ struct OrthoFitStats {
   uint16_t off_axis = 0;    // outside the angle tolerance
 };
 
+// sensor_reach_m: the farthest range the sensor reports (Scan::range_max_mm); a line ending
+// near it (or near max_range_used_m) ends where the view stopped, not where the wall does.
 OrthoFitStats orthogonal_fit(const ScanPoints& points, const ScanLines& lines,
-                             const SlamParams& params, OrthoLines& out);
+                             const SlamParams& params, OrthoLines& out,
+                             float sensor_reach_m = INFINITY);
 
 }  // namespace icam::slam

@@ -90,6 +90,37 @@ struct SlamParams {
   // An axis is measured only when the winning displacement is supported by at least this
   // length of new lines [m], 0.1 .. 5; otherwise it keeps its prediction.
   float min_support_m = 0.60f;
+  // Wall ends measure the position along a wall: where a scan line ends at a real end of
+  // the wall (a corner, or an edge with the background farther behind it) and the map line
+  // of that wall has a real end there too, the difference is a candidate for the axis along
+  // the line, of this weight [m of line support], 0 .. 5 (0: ends are not used). At 0.6 one
+  // matched end alone measures the axis (min_support_m): in a corridor whose walls run
+  // along the flight, the ends of the side walls (an opening, a corner at the far end) are
+  // what fixes the position along it. Off by default, measured (tests/target/slam
+  // wall_ends_test, missions): at 0.6 the synthetic loops improve (SICK 180 deg 8 m: map
+  // mean error 0.015 m, max 0.081 m) and a corridor's take-off drift falls from 0.32 to
+  // 0.02 m, exp1 and ACES are unchanged, but the office mission's doorways make the
+  // estimate run away (36 m), and the board's 1 deg beams (MD cluster 4) are too coarse for
+  // ends beyond about 3 m (end_max_spacing_m), so exp2's take-off is not helped.
+  float end_weight_m = 0.0f;
+  // A scan line and a map line are the same wall for an end match when their offsets
+  // (the scan line placed by the predicted pose) differ by less than this [m], 0.02 .. 0.5.
+  float end_offset_tolerance_m = 0.15f;
+  // A line's end at a gap in the scan is a real wall end only when the next point is
+  // farther from the sensor by more than cluster_gap_m (the background shows past the
+  // edge; a nearer one is an occluder) and its bearing is at most this far [rad], 0.1 .. 10
+  // deg: beams lost in between (no return) could hide the wall going on.
+  float end_max_bearing_gap_rad = deg_to_rad(2.0f);
+  // An end within this of the reach (max_range_used_m, or the sensor's largest range when
+  // that is shorter) is where the range cut the wall, not its end
+  // [m], 0 .. 5.
+  float end_range_margin_m = 0.5f;
+  // A line's end counts only where its points are at most this far apart [m], 0.01 .. 0.5:
+  // the true end lies somewhere up to the next beam's landing point, so a wall seen at a
+  // grazing angle (points far apart along it) has no precise end.
+  float end_max_spacing_m = 0.05f;
+  // Map line ends closer than this are the same end when lines merge [m], 0.02 .. 0.5.
+  float end_merge_m = 0.15f;
   // Prediction of an axis without measurement.
   Prediction prediction = Prediction::kConstantVelocity;
   // Low-pass gain of the velocity estimate per step, 0 .. 1 (1 = last step only).

@@ -44,6 +44,35 @@ TEST(SlamMap, ParallelLineWithinTheThresholdsMergesWithWeightedOffsetAndUnitedEx
   EXPECT_TRUE(map.journal().added.empty());
 }
 
+TEST(SlamMap, WallEndsSurviveMergesOnlyWhereTheWallReallyEnds) {
+  const SlamParams p;
+  LineMap map;
+  map.begin_update();
+  MapLine a = line(Axis::kX, 1.0f, 0.0f, 4.0f, 100);
+  a.wall_ends = kToIsWallEnd;  // a corner at x = 4
+  ASSERT_EQ(map.integrate(a, p), Integration::kAdded);
+  // The same end seen again within end_merge_m, the far end not: the corner stays.
+  MapLine b = line(Axis::kX, 1.02f, 2.0f, 4.05f, 50);
+  ASSERT_EQ(map.integrate(b, p), Integration::kMerged);
+  EXPECT_EQ(map[0].wall_ends, kToIsWallEnd);
+  EXPECT_FLOAT_EQ(map[0].to_m, 4.05f);
+  // A line starting where the map line starts, seen there as a real end: that end joins.
+  MapLine c = line(Axis::kX, 1.0f, 0.05f, 1.0f, 20);
+  c.wall_ends = kFromIsWallEnd;
+  ASSERT_EQ(map.integrate(c, p), Integration::kMerged);
+  EXPECT_EQ(map[0].wall_ends, kFromIsWallEnd | kToIsWallEnd);
+  // With the extent unknown (the axis along it unmeasured) a line reaching past the corner
+  // changes neither the extent nor the ends.
+  MapLine d = line(Axis::kX, 1.0f, 3.0f, 6.0f, 20);
+  ASSERT_EQ(map.integrate(d, p, false), Integration::kMerged);
+  EXPECT_EQ(map[0].wall_ends, kFromIsWallEnd | kToIsWallEnd);
+  EXPECT_FLOAT_EQ(map[0].to_m, 4.05f);
+  // Measured, the wall is seen going on past x = 4: that was no corner after all.
+  ASSERT_EQ(map.integrate(d, p, true), Integration::kMerged);
+  EXPECT_EQ(map[0].wall_ends, kFromIsWallEnd);
+  EXPECT_FLOAT_EQ(map[0].to_m, 6.0f);
+}
+
 TEST(SlamMap, LinesBeyondTheThresholdsOrOfTheOtherAxisAreAdded) {
   const SlamParams p;
   LineMap map;

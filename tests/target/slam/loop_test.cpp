@@ -100,8 +100,8 @@ LoopRun fly_loop(const World& world, const ScanSpec& spec, uint32_t seed, double
     run.max_error_m = std::max(run.max_error_m, err);
     if (!r.x_constrained || !r.y_constrained) ++run.unconstrained_steps;
     if (verbose && (k % 50 == 0 || err > 0.1)) {
-      std::printf("k %4d true (%6.2f %6.2f) est (%6.2f %6.2f) err %.3f cx %d cy %d lines %u/%u map %u\n",
-                  k, x, y, r.pose.x_m, r.pose.y_m, err, r.x_constrained, r.y_constrained,
+      std::printf("k %4d true (%6.2f %6.2f) est (%6.2f %6.2f) err %.3f cx %d cy %d ex %d ey %d lines %u/%u map %u\n",
+                  k, x, y, r.pose.x_m, r.pose.y_m, err, r.x_constrained, r.y_constrained, r.end_candidates_x, r.end_candidates_y,
                   r.lines_orthogonal, r.lines_extracted, r.map_lines);
     }
     run.map_full = run.map_full || r.map_full;
@@ -195,7 +195,7 @@ TEST(SlamLoop, SickGeometry180DegreesAnd8Metres) {
   ScanSpec spec = ScanSpec::sick180();
   spec.noise_sigma_m = 0.01;
   spec.dropout_probability = 0.02;
-  const LoopRun run = fly_loop(test::ring_world(), spec, 25, 1.0, false, 0.1);
+  const LoopRun run = fly_loop(test::ring_world(), spec, 25, 1.0, std::getenv("ICAM_SLAM_VERBOSE") != nullptr, 0.1);
   report("ring loop, SICK 180 deg 8 m, speed +-10%", run);
   // Looking forward only, with 8 m of reach, the vehicle flies stretches where nothing
   // measures the position along the corridor; walls first seen there keep that drift, so
