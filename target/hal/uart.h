@@ -19,6 +19,13 @@ class Uart {
   virtual uint32_t rx_overruns() const = 0;
   // Bytes refused by write() because the transmit buffer was full, since start-up.
   virtual uint32_t tx_overruns() const = 0;
+  // Sets the line's bit rate (bits/s, both directions, 8N1 stays). A SCIP client needs it to
+  // find an RS-232 sensor that is not at the configured rate and to follow it after SS.
+  // Takes effect at once: bytes still queued go out at the new rate, a byte being received
+  // at that moment is garbled (as on any UART, so callers switch between exchanges). Returns
+  // false, leaving the rate as it was, when the port cannot run at that rate. A link without
+  // a bit rate (in-memory pipes, USB CDC) accepts any rate and ignores it.
+  virtual bool set_bit_rate(uint32_t bit_rate_bps) = 0;
 
  protected:
   ~Uart() = default;

@@ -28,6 +28,17 @@ void CommandSender::start_empty_line() {
   bytes_[size_++] = '\n';
 }
 
+bool CommandSender::start_after_empty_line(const scip::Command& cmd) {
+  begin(true);
+  const size_t n = scip::format_command(cmd, bytes_ + size_, kCapacity - size_);
+  if (n == 0) {
+    size_ = 0;
+    return false;
+  }
+  size_ += n;
+  return true;
+}
+
 bool CommandSender::pump(hal::Uart& uart) {
   if (done()) return false;
   sent_ += uart.write(bytes_ + sent_, size_ - sent_);

@@ -21,6 +21,9 @@ class CommandSender {
   bool start(const scip::Command& cmd);
   // The empty line of the start-up sequence.
   void start_empty_line();
+  // An empty line, then the command: after bytes sent at a wrong bit rate the sensor may
+  // hold a partial line of garbage, which the LF ends so that the command stands alone.
+  bool start_after_empty_line(const scip::Command& cmd);
 
   // Pushes pending bytes; true when the UART refused some of them this time.
   bool pump(hal::Uart& uart);

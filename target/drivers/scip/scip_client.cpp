@@ -37,6 +37,18 @@ ScipClient::ScipClient(const ScipClientParams& params, hal::Uart& uart, const ha
       clock_(clock),
       stamps_(params.stamp_jump_tolerance_ms),
       parser_(in_flight_, nullptr, kMaxValues) {
+  rate_control_ = has_bit_rate(params_.model) && params_.bit_rate_bps != 0;
+  if (rate_control_) {
+    if (uart_.set_bit_rate(params_.bit_rate_bps)) {
+      uart_rate_bps_ = params_.bit_rate_bps;
+    } else {
+      // The port cannot run at the configured rate: it stays at the rate it was opened at,
+      // and the client cannot search either (it would not know where it stands).
+      ++counters_.bit_rate_refusals;
+      last_fault_ = ScipFault::kBitRateRefused;
+      rate_control_ = false;
+    }
+  }
   begin_connect(false, clock_.now_ms());
 }
 
@@ -48,6 +60,7 @@ ScipClientState ScipClient::state() const {
     case Phase::kAwaitScip20:
     case Phase::kAwaitTm2:
     case Phase::kDrain:
+    case Phase::kAwaitSs:
       return recovering_ ? ScipClientState::kRecovering : ScipClientState::kConnecting;
     case Phase::kAwaitPp:
     case Phase::kAwaitMdAck:
@@ -66,6 +79,13 @@ void ScipClient::begin_connect(bool after_failure, uint32_t now_ms) {
   if (after_failure) ++counters_.reconnects;
   recovering_ = false;
   handshake_rounds_ = 0;
+  // Every connect starts at the configured rate: where a working sensor is after our SS.
+  probe_index_ = 0;
+  ss_refused_ = false;
+  if (rate_control_ && uart_rate_bps_ != params_.bit_rate_bps) {
+    // Accepted at start-up, so accepted now; a refusal would leave the rate found.
+    if (set_uart_rate(params_.bit_rate_bps)) uart_rate_bps_ = params_.bit_rate_bps;
+  }
   // Whatever the parser held belongs to the abandoned exchange.
   (void)parser_.timeout();
   parser_.clear_expectation();
@@ -73,7 +93,7 @@ void ScipClient::begin_connect(bool after_failure, uint32_t now_ms) {
   // The empty line ends any partial command the sensor holds; its reply is nothing.
   tx_.start_empty_line();
   tx_pending_ = true;
-  enter_discard(Phase::kFlush, now_ms);
+  enter_discard(Phase::kFlush, now_ms, params_.flush_silence_ms);
 }
 
 void ScipClient::begin_recovery(uint32_t now_ms) {
@@ -84,10 +104,11 @@ void ScipClient::begin_recovery(uint32_t now_ms) {
   send(scip::make_simple(CommandKind::kQT), Phase::kAwaitQt, now_ms);
 }
 
-void ScipClient::enter_discard(Phase phase, uint32_t now_ms) {
+void ScipClient::enter_discard(Phase phase, uint32_t now_ms, uint16_t quiet_ms) {
   phase_ = phase;
   phase_start_ms_ = now_ms;
   last_rx_ms_ = now_ms;
+  discard_quiet_ms_ = quiet_ms;
 }
 
 void ScipClient::send(const scip::Command& cmd, Phase next, uint32_t now_ms) {
@@ -97,6 +118,7 @@ void ScipClient::send(const scip::Command& cmd, Phase next, uint32_t now_ms) {
   phase_ = next;
   phase_start_ms_ = now_ms;
   rx_since_send_ = false;
+  garbage_since_send_ = 0;
   // Both fail only for a command that cannot be written, which the geometry check rules
   // out; the time-out then restarts the connect.
   (void)parser_.expect(cmd);
@@ -114,6 +136,10 @@ void ScipClient::resend(uint32_t now_ms) {
 }
 
 void ScipClient::after_drain(uint32_t now_ms) {
+  if (rate_control_ && !ss_refused_ && uart_rate_bps_ != params_.bit_rate_bps) {
+    send(scip::make_ss(params_.bit_rate_bps), Phase::kAwaitSs, now_ms);
+    return;
+  }
   if (recovering_ && have_spec_) {
     send(md_, Phase::kAwaitMdAck, now_ms);
   } else {
@@ -137,7 +163,70 @@ void ScipClient::command_failed(ScipFault fault, uint32_t now_ms) {
 bool ScipClient::awaiting_reply() const {
   return phase_ == Phase::kAwaitQt || phase_ == Phase::kAwaitScip20 ||
          phase_ == Phase::kAwaitTm2 || phase_ == Phase::kAwaitPp ||
-         phase_ == Phase::kAwaitMdAck;
+         phase_ == Phase::kAwaitMdAck || phase_ == Phase::kAwaitSs;
+}
+
+// ---- bit rate ------------------------------------------------------------------------------
+
+uint8_t ScipClient::probe_count() const {
+  const uint8_t listed = params_.search_bit_rate_count < kMaxSearchBitRates
+                             ? params_.search_bit_rate_count
+                             : kMaxSearchBitRates;
+  uint8_t n = 1;  // the configured rate
+  for (uint8_t i = 0; i < listed; ++i) {
+    const uint32_t r = params_.search_bit_rates_bps[i];
+    if (r != 0 && r != params_.bit_rate_bps) ++n;
+  }
+  return n;
+}
+
+uint32_t ScipClient::probe_rate(uint8_t index) const {
+  if (index == 0) return params_.bit_rate_bps;
+  const uint8_t listed = params_.search_bit_rate_count < kMaxSearchBitRates
+                             ? params_.search_bit_rate_count
+                             : kMaxSearchBitRates;
+  uint8_t k = 0;
+  for (uint8_t i = 0; i < listed; ++i) {
+    const uint32_t r = params_.search_bit_rates_bps[i];
+    if (r == 0 || r == params_.bit_rate_bps) continue;
+    if (++k == index) return r;
+  }
+  return params_.bit_rate_bps;
+}
+
+bool ScipClient::set_uart_rate(uint32_t rate_bps) {
+  if (!uart_.set_bit_rate(rate_bps)) {
+    ++counters_.bit_rate_refusals;
+    last_fault_ = ScipFault::kBitRateRefused;
+    return false;
+  }
+  uart_rate_bps_ = rate_bps;
+  return true;
+}
+
+void ScipClient::next_probe(uint32_t now_ms) {
+  // Rates the UART refuses are passed over (counted); the loop ends with the list.
+  for (;;) {
+    ++probe_index_;
+    if (probe_index_ >= probe_count()) {
+      // Unheard at every rate (unplugged, powered off): start over, from the configured rate.
+      ++counters_.bit_rate_sweeps;
+      last_fault_ = ScipFault::kNoBitRate;
+      begin_connect(true, now_ms);
+      return;
+    }
+    if (set_uart_rate(probe_rate(probe_index_))) break;
+  }
+  ++counters_.bit_rate_probes;
+  // Bytes of the exchange at the previous rate mean nothing at this one.
+  (void)parser_.timeout();
+  in_reply_ = false;
+  skipping_ = false;
+  attempts_ = 0;
+  send(scip::make_simple(CommandKind::kQT), Phase::kAwaitQt, now_ms);
+  // The empty line first: what we sent at the wrong rate reached the sensor as garbage,
+  // possibly a partial line it still holds.
+  (void)tx_.start_after_empty_line(current_);
 }
 
 // ---- step ----------------------------------------------------------------------------------
@@ -168,7 +257,11 @@ void ScipClient::read_uart(uint32_t now_ms) {
     last_rx_ms_ = now_ms;
     if (!tx_pending_) rx_since_send_ = true;
     for (size_t i = 0; i < n; ++i) {
-      if (is_malformed_byte(chunk[i])) ++counters_.malformed_bytes;
+      if (is_malformed_byte(chunk[i])) {
+        ++counters_.malformed_bytes;
+        // Counted only once the command is out: earlier ones answer the previous exchange.
+        if (!tx_pending_ && garbage_since_send_ < 0xFFFFu) ++garbage_since_send_;
+      }
     }
     on_bytes(chunk, n, now_ms);
   }
@@ -199,6 +292,13 @@ void ScipClient::check_timers(uint32_t now_ms) {
     }
     return;
   }
+  // At a wrong rate the reply is garbage: give the rate up as soon as that is clear.
+  if (probing() && garbage_since_send_ >= params_.probe_garbage_bytes) {
+    ++counters_.timeouts;
+    last_fault_ = ScipFault::kReplyTimeout;
+    next_probe(now_ms);
+    return;
+  }
   // A reply or block that stopped half way: the parser ends it as truncated.
   if (in_reply_ && now_ms - last_rx_ms_ >= params_.byte_gap_timeout_ms) {
     in_reply_ = false;
@@ -214,13 +314,13 @@ void ScipClient::check_timers(uint32_t now_ms) {
   }
   switch (phase_) {
     case Phase::kFlush:
-      if (now_ms - last_rx_ms_ >= params_.flush_silence_ms ||
+      if (now_ms - last_rx_ms_ >= discard_quiet_ms_ ||
           now_ms - phase_start_ms_ >= params_.flush_max_ms) {
         send(scip::make_simple(CommandKind::kQT), Phase::kAwaitQt, now_ms);
       }
       break;
     case Phase::kDrain:
-      if (now_ms - last_rx_ms_ >= params_.drain_silence_ms) {
+      if (now_ms - last_rx_ms_ >= discard_quiet_ms_) {
         after_drain(now_ms);
       } else if (now_ms - phase_start_ms_ >= params_.command_timeout_ms) {
         // QT was answered but the bytes do not stop: start over.
@@ -232,12 +332,18 @@ void ScipClient::check_timers(uint32_t now_ms) {
     case Phase::kAwaitScip20:
     case Phase::kAwaitTm2:
     case Phase::kAwaitPp:
-    case Phase::kAwaitMdAck: {
+    case Phase::kAwaitMdAck:
+    case Phase::kAwaitSs: {
       const uint32_t waited_ms = now_ms - phase_start_ms_;
-      if ((!rx_since_send_ && waited_ms >= params_.reply_timeout_ms) ||
-          waited_ms >= params_.command_timeout_ms) {
+      const uint32_t limit_ms = probing() ? params_.probe_timeout_ms : params_.command_timeout_ms;
+      if ((!rx_since_send_ && waited_ms >= params_.reply_timeout_ms) || waited_ms >= limit_ms) {
         ++counters_.timeouts;
-        command_failed(ScipFault::kReplyTimeout, now_ms);
+        if (probing()) {
+          last_fault_ = ScipFault::kReplyTimeout;
+          next_probe(now_ms);
+        } else {
+          command_failed(ScipFault::kReplyTimeout, now_ms);
+        }
       }
       break;
     }
@@ -272,6 +378,7 @@ void ScipClient::on_result(const scip::ReplyResult& result, uint32_t now_ms) {
       break;
     case Phase::kAwaitPp: on_pp_reply(reply, now_ms); break;
     case Phase::kAwaitMdAck: on_md_reply(reply, now_ms); break;
+    case Phase::kAwaitSs: on_ss_reply(reply, now_ms); break;
     case Phase::kStreaming: on_stream_reply(reply, now_ms); break;
     case Phase::kFlush:
     case Phase::kDrain:
@@ -319,13 +426,16 @@ void ScipClient::on_fault(const scip::ReplyFault& fault, uint32_t now_ms) {
 }
 
 void ScipClient::on_qt_reply(const scip::Reply& reply, uint32_t now_ms) {
-  if (reply.kind == ReplyKind::kStatus && reply.status == scip::status::kOk) {
-    parser_.clear_expectation();
-    enter_discard(Phase::kDrain, now_ms);
-    return;
-  }
+  const bool ok = reply.kind == ReplyKind::kStatus && reply.status == scip::status::kOk;
   const bool scip11 = reply.kind == ReplyKind::kScip11 && reply.scip11_status == kScip11Refusal;
   const bool adjust = reply.kind == ReplyKind::kStatus && reply.status == scip::status::kUndefined2;
+  // Any of these is the sensor's voice: the line is at its rate.
+  if (rate_control_ && (ok || scip11 || adjust)) counters_.bit_rate_found_bps = uart_rate_bps_;
+  if (ok) {
+    parser_.clear_expectation();
+    enter_discard(Phase::kDrain, now_ms, params_.drain_silence_ms);
+    return;
+  }
   if ((scip11 || adjust) && handshake_rounds_ < kMaxHandshakeRounds) {
     ++handshake_rounds_;
     if (scip11) {
@@ -393,6 +503,28 @@ void ScipClient::on_md_reply(const scip::Reply& reply, uint32_t now_ms) {
   // MD refused (10 laser off, 5x hardware, 0x parameters, ...): start over.
   ++counters_.unexpected_statuses;
   command_failed(ScipFault::kUnexpectedStatus, now_ms);
+}
+
+void ScipClient::on_ss_reply(const scip::Reply& reply, uint32_t now_ms) {
+  parser_.clear_expectation();
+  if (reply.kind == ReplyKind::kStatus && reply.status == scip::status::kOk) {
+    // The sensor switches once its reply has left, and the whole reply is in: follow it.
+    if (!set_uart_rate(params_.bit_rate_bps)) {
+      command_failed(ScipFault::kBitRateRefused, now_ms);
+      return;
+    }
+    ++counters_.bit_rate_changes;
+    enter_discard(Phase::kDrain, now_ms, params_.bit_rate_settle_ms);
+    return;
+  }
+  // 01 not numeric, 02 invalid rate, 04 not supported (USB), anything else, and 03 "already
+  // at that rate", which contradicts the line (SS goes out only when the sensor answered at
+  // another rate: following the claim would lose a sensor that works where it is heard). The
+  // sensor stays where it was heard, and so does this session: slower, but streaming.
+  ++counters_.bit_rate_refusals;
+  last_fault_ = ScipFault::kBitRateRefused;
+  ss_refused_ = true;
+  enter_discard(Phase::kDrain, now_ms, params_.drain_silence_ms);
 }
 
 void ScipClient::on_stream_reply(const scip::Reply& reply, uint32_t now_ms) {

@@ -11,9 +11,22 @@
 //   configure: PP (MODL must be the configured model; DMIN..SCAN give the geometry), MD with
 //              the configured steps, cluster, interval and unlimited scans, until its 00
 //   stream:    every block's lines checksum-checked, its echo checked, its stamp unwrapped
+//   bit rate:  RS-232 models (has_bit_rate) only. The UART starts at bit_rate_bps. When
+//              the connect's QT is not answered (nothing within reply_timeout_ms, or
+//              probe_garbage_bytes of bytes no reply contains, or probe_timeout_ms), the next
+//              rate of search_bit_rates_bps is set on the UART and an empty line + QT sent;
+//              a sweep through every rate unheard starts the connect over at bit_rate_bps.
+//              Once QT is answered (after SCIP2.0 / TM2 if needed) at another rate: drain,
+//              SS<bit_rate_bps>; 00: the UART follows, quiet for bit_rate_settle_ms, then
+//              PP; 01/02/04 (and 03 "already there", which contradicts the line): counted,
+//              and the session runs at the rate found.
 //   recover:   no accepted scan for stall_timeout_ms, or a block status that is not 99:
 //              QT, drain, MD (PP is kept); if QT itself gets no answer: reconnect from the
-//              empty line. A failed step of connect/configure reconnects too.
+//              empty line (and so the bit-rate search). A failed step of connect/configure
+//              reconnects too.
+// Search bound (URG-04LX defaults, 7 rates): a sensor that is silent at a wrong rate costs
+// 140 ms per rate, one that answers with garbage (streaming) about the time 8 bytes take;
+// the worst is probe_timeout_ms per rate, 6 x 600 ms = 3.6 s, plus the flush.
 // Worst case from the last good scan to the next one after a stall, with the default
 // parameters at 5 scans/s: stall 600 + QT reply + drain 60 + MD ack + up to one stream
 // period 200 + the block's transmission (78 ms at 115200) = about 0.95 s (tests measure it).
@@ -69,6 +82,9 @@ class ScipClient {
   const ScanGeometry& geometry() const { return geometry_; }
   // The stall time-out in use (derived from PP unless set in the parameters).
   uint32_t stall_timeout_ms() const { return stall_timeout_ms_; }
+  // The rate the client last set on the UART (0: it never sets one: a USB model, or a
+  // UART that refused bit_rate_bps at start-up).
+  uint32_t uart_bit_rate_bps() const { return rate_control_ ? uart_rate_bps_ : 0; }
 
  private:
   enum class Phase : uint8_t {
@@ -76,7 +92,8 @@ class ScipClient {
     kAwaitQt,
     kAwaitScip20,  // SCIP 1.1 sensor asked to switch
     kAwaitTm2,     // leaving time-adjust mode
-    kDrain,        // QT answered; discarding until quiet
+    kDrain,        // QT (or SS) answered; discarding until quiet
+    kAwaitSs,      // the sensor asked to move to bit_rate_bps
     kAwaitPp,
     kAwaitMdAck,
     kStreaming,
@@ -87,7 +104,7 @@ class ScipClient {
   void begin_recovery(uint32_t now_ms);
   void send(const scip::Command& cmd, Phase next, uint32_t now_ms);
   void resend(uint32_t now_ms);
-  void enter_discard(Phase phase, uint32_t now_ms);
+  void enter_discard(Phase phase, uint32_t now_ms, uint16_t quiet_ms);
   void after_drain(uint32_t now_ms);
   void fail(ScipClientState state, ScipFault fault);
   void command_failed(ScipFault fault, uint32_t now_ms);
@@ -99,12 +116,20 @@ class ScipClient {
   void on_qt_reply(const scip::Reply& reply, uint32_t now_ms);
   void on_pp_reply(const scip::Reply& reply, uint32_t now_ms);
   void on_md_reply(const scip::Reply& reply, uint32_t now_ms);
+  void on_ss_reply(const scip::Reply& reply, uint32_t now_ms);
   void on_stream_reply(const scip::Reply& reply, uint32_t now_ms);
   void accept_scan(const scip::ScanResult& scan, uint32_t now_ms);
   void check_timers(uint32_t now_ms);
 
   bool awaiting_reply() const;
   bool discarding() const { return phase_ == Phase::kFlush || phase_ == Phase::kDrain; }
+
+  // Bit-rate search. Probe 0 is bit_rate_bps, probe i >= 1 the i-th other listed rate.
+  bool probing() const { return rate_control_ && !recovering_ && phase_ == Phase::kAwaitQt; }
+  uint8_t probe_count() const;
+  uint32_t probe_rate(uint8_t index) const;
+  bool set_uart_rate(uint32_t rate_bps);
+  void next_probe(uint32_t now_ms);
 
   ScipClientParams params_;
   hal::Uart& uart_;
@@ -133,6 +158,14 @@ class ScipClient {
   bool skipping_ = false;        // inside a run of lines that were not our reply
   uint32_t reply_start_ms_ = 0;  // first byte of the reply in progress
   uint32_t last_progress_ms_ = 0;  // last accepted scan (or MD acknowledgement)
+  uint16_t discard_quiet_ms_ = 0;  // the silence that ends the current flush or drain
+  uint16_t garbage_since_send_ = 0;  // malformed bytes since the command went out
+
+  // Bit rate.
+  bool rate_control_ = false;    // an RS-232 model with a rate to keep (see the sequence)
+  uint32_t uart_rate_bps_ = 0;   // what the UART is set to
+  uint8_t probe_index_ = 0;      // the rate being tried in this connect
+  bool ss_refused_ = false;      // this connect runs at the rate found
 
   // Sensor and scan.
   bool have_spec_ = false;

@@ -21,6 +21,13 @@ struct ScipClientCounters {
   uint32_t malformed_bytes = 0;          // bytes of replies the parser rejected as malformed
   uint32_t replies_damaged = 0;          // a reply to our command failed a checksum or its form
   uint32_t tx_refusals = 0;              // steps in which the UART refused part of a command
+  // Bit-rate search (RS-232 models). A rate given up is also counted in `timeouts`.
+  uint32_t bit_rate_probes = 0;          // rates tried after QT went unanswered at another
+  uint32_t bit_rate_sweeps = 0;          // searches that went through every rate unheard
+  uint32_t bit_rate_changes = 0;         // SS answered 00 and the UART followed
+  uint32_t bit_rate_refusals = 0;        // SS answered 01/02/03/04 (or another status), or
+                                         // a rate the UART refused
+  uint32_t bit_rate_found_bps = 0;       // not a count: the rate QT was last answered at
 };
 
 }  // namespace icam::drivers

@@ -13,6 +13,13 @@ enum class ScipModel : uint8_t {
   kUrg04lx,  // PP MODL "URG-04LX(Hokuyo Automatic Co.,Ltd.)"; may start in SCIP 1.1
 };
 
+// RS-232 models have a bit rate to find and set (SS); a USB CDC model (UTM-30LX) answers SS
+// with 04 and is heard at whatever rate the host port is set to.
+constexpr bool has_bit_rate(ScipModel model) { return model == ScipModel::kUrg04lx; }
+
+// The SS rates of scip2.md (38400 on some models only), the power-up default 19200 first.
+constexpr uint8_t kMaxSearchBitRates = 8;
+
 struct ScipClientParams {
   // The model PP must report; any other stops the client in kFailedModelMismatch, because a
   // scan read with the wrong geometry would put every wall in the wrong place.
@@ -46,6 +53,26 @@ struct ScipClientParams {
   // 0 derives it as stall_periods x the stream's period (from PP SCAN and `interval`).
   uint16_t stall_timeout_ms = 0;
   uint8_t stall_periods = 3;  // 1..20, used when stall_timeout_ms is 0
+
+  // --- bit rate (RS-232 models only; has_bit_rate()) --------------------------------------
+  // The rate the client runs the line at: set on the UART at start-up and, when the sensor
+  // is heard at another rate, on the sensor with SS. 115200 carries the SLAM board's scan
+  // (about 0.6 kB per URG-04LX block, 47 ms) where the 19200 default needs 0.3 s.
+  uint32_t bit_rate_bps = 115200;
+  // The rates tried in turn when QT is not answered at the current one (the configured rate
+  // is always tried first and skipped here). 0 entries end the list early.
+  uint32_t search_bit_rates_bps[kMaxSearchBitRates] = {19200, 38400, 57600, 115200,
+                                                       250000, 500000, 750000, 0};
+  uint8_t search_bit_rate_count = 7;  // 0..kMaxSearchBitRates; 0: no search (rate fixed)
+  // A rate is given up when QT's reply has not started within reply_timeout_ms, or when
+  // this many bytes no SCIP reply contains (control or 8-bit bytes, what a UART makes of a
+  // wrong rate) arrive first, or at the latest after probe_timeout_ms: a sensor streaming at
+  // the right rate delivers clean lines, which may delay QT's echo by a whole block.
+  uint16_t probe_garbage_bytes = 8;  // 1..255
+  uint16_t probe_timeout_ms = 600;   // 140..5000
+  // After SS answered 00: the sensor switches once its reply has left; our UART follows, and
+  // bytes are discarded until this much quiet before the next command.
+  uint16_t bit_rate_settle_ms = 60;  // 10..1000
 
   // --- CPU budget -------------------------------------------------------------------------
   // Most bytes one step() reads, so one step never takes long; 1024 per 10 ms step is about

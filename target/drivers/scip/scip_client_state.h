@@ -7,7 +7,8 @@
 namespace icam::drivers {
 
 enum class ScipClientState : uint8_t {
-  kConnecting,           // empty line + flush, QT (with SCIP2.0 / TM2 if needed), drain
+  kConnecting,           // empty line + flush, QT (with SCIP2.0 / TM2 if needed; at each rate
+                         // of the bit-rate search), drain, SS if the rate was wrong
   kConfiguring,          // PP, then MD until its 00 acknowledgement
   kStreaming,            // MD acknowledged; scan blocks expected
   kRecovering,           // after a stall or a bad status: QT, drain, MD again
@@ -29,6 +30,8 @@ enum class ScipFault : uint8_t {
   kModelMismatch,
   kBadGeometry,
   kTxFull,            // the UART refused a command's bytes for a whole reply time-out
+  kNoBitRate,         // QT went unanswered at every rate of the search
+  kBitRateRefused,    // SS refused (the stream runs at the rate found), or the UART refused a rate
 };
 
 constexpr bool is_failed(ScipClientState s) {

@@ -40,6 +40,16 @@ class RingUart final : public hal::Uart {
   size_t tx_free() const override { return TxBytes - (tx_head_ - tx_tail_); }
   uint32_t rx_overruns() const override { return rx_overruns_; }
   uint32_t tx_overruns() const override { return tx_overruns_; }
+  // Records the rate; the board support package programs the UART's baud divisor from
+  // bit_rate_bps() when requested_changes() moves (this build touches no register).
+  bool set_bit_rate(uint32_t bit_rate_bps) override {
+    if (bit_rate_bps == 0) return false;
+    bit_rate_bps_ = bit_rate_bps;
+    requested_changes_ = requested_changes_ + 1;
+    return true;
+  }
+  uint32_t bit_rate_bps() const { return bit_rate_bps_; }
+  uint32_t requested_changes() const { return requested_changes_; }
 
   // From the receive interrupt.
   void on_rx_byte(uint8_t b) {
@@ -64,6 +74,8 @@ class RingUart final : public hal::Uart {
   // Free-running indices (one writer each: the interrupt or the main loop).
   volatile uint32_t rx_head_ = 0, rx_tail_ = 0, tx_head_ = 0, tx_tail_ = 0;
   uint32_t rx_overruns_ = 0, tx_overruns_ = 0;
+  uint32_t bit_rate_bps_ = 0;  // 0: the rate the board support package started the UART at
+  volatile uint32_t requested_changes_ = 0;
 };
 
 // Milliseconds since reset, counted by the SysTick interrupt.

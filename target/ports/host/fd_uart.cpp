@@ -38,6 +38,13 @@ void FdUart::attach(int fd, const FdUartParams& params) {
   rx_head_ = rx_count_ = tx_head_ = tx_count_ = 0;
 }
 
+bool FdUart::set_bit_rate(uint32_t bit_rate_bps) {
+  if (bit_rate_bps == 0) return false;
+  if (fd_ >= 0 && !set_tty_bit_rate(fd_, bit_rate_bps)) return false;
+  params_.bit_rate = bit_rate_bps;
+  return true;
+}
+
 size_t FdUart::read(uint8_t* out, size_t max_bytes) {
   size_t n = 0;
   while (n < max_bytes && rx_count_ > 0) {

@@ -42,6 +42,11 @@ class FdUart final : public hal::Uart {
   size_t tx_free() const override { return params_.tx_capacity_bytes - tx_count_; }
   uint32_t rx_overruns() const override { return rx_overruns_; }
   uint32_t tx_overruns() const override { return tx_overruns_; }
+  // Sets the tty's termios speed (the rig's twin reads it from the pty to tell a wrong rate)
+  // and paces the transmit ring at the new rate. Kept across a hang-up: the port is reopened
+  // at the rate last set. While hung up only the kept rate changes.
+  bool set_bit_rate(uint32_t bit_rate_bps) override;
+  uint32_t bit_rate() const { return params_.bit_rate; }
 
   // Moves bytes waiting on the fd into the receive ring (counting overruns when it is full).
   // Returns the number of bytes taken off the fd; -1 when the fd reported an error or hang-up.

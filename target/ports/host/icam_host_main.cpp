@@ -43,7 +43,8 @@ const char kUsage[] =
     "  --telemetry DEV       the WLAN module's serial bridge to the ground station, SLAM board\n"
     "  --board both|slam|nav run one board only (default both; the board link is in-process)\n"
     "  --boardlink DEV       the board link tty when running one board\n"
-    "  --laser-baud N        bit rate of the laser tty (default 115200)\n"
+    "  --laser-baud N        bit rate of the laser tty (default 115200); an RS-232 laser found\n"
+    "                        at another rate is searched for and moved to it with SS\n"
     "  --vehicle-baud N      bit rate of the quad link (default 57600)\n"
     "  --telemetry-baud N    bit rate of the telemetry link (default 115200)\n"
     "  --boardlink-baud N    bit rate of the board link (default 115200)\n"
@@ -364,6 +365,9 @@ int main(int argc, char** argv) {
 
   static icam::apps::SlamBoardParams slam_params;
   slam_params.laser.model = o.model;
+  // The laser tty's rate is the one the client keeps: an RS-232 sensor found at another is
+  // moved to it with SS (a USB model ignores it).
+  slam_params.laser.bit_rate_bps = o.laser_baud;
   static icam::apps::NavBoardParams nav_params;
   if (o.altitude_m > 0) nav_params.follow.cruise_altitude_m = o.altitude_m;
   if (o.wall_distance_m > 0) nav_params.follow.wall_distance_m = o.wall_distance_m;

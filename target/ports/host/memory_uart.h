@@ -48,6 +48,8 @@ class MemoryUart final : public hal::Uart {
   size_t tx_free() const override { return tx_.free_bytes(); }
   uint32_t rx_overruns() const override { return 0; }
   uint32_t tx_overruns() const override { return tx_overruns_; }
+  // A pipe in memory has no line: every rate is accepted and changes nothing.
+  bool set_bit_rate(uint32_t bit_rate_bps) override { return bit_rate_bps != 0; }
 
  private:
   MemoryPipe& rx_;

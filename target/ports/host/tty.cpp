@@ -5,6 +5,8 @@
 #include <termios.h>
 #include <unistd.h>
 
+#include "target/ports/host/tty_termios2.h"
+
 namespace icam::host {
 
 namespace {
@@ -26,8 +28,10 @@ speed_t to_speed(uint32_t bit_rate) {
 }  // namespace
 
 bool set_tty_bit_rate(int fd, uint32_t bit_rate) {
+  if (bit_rate == 0) return false;
   const speed_t speed = to_speed(bit_rate);
-  if (speed == 0) return false;
+  // A rate without a classic code (250000, 750000: SCIP SS rates) goes through termios2.
+  if (speed == 0) return detail::termios2_set_rate(fd, bit_rate);
   termios tio{};
   if (tcgetattr(fd, &tio) != 0) return false;
   cfsetispeed(&tio, speed);

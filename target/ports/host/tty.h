@@ -6,9 +6,10 @@
 
 namespace icam::host {
 
-// Returns the fd, or -1 with errno set. bit_rate must be one termios knows.
+// Returns the fd, or -1 with errno set. bit_rate must be one the tty driver accepts.
 int open_tty(const char* path, uint32_t bit_rate);
-// Changes the bit rate of an open tty (after SCIP SS). Returns false when unsupported.
+// Changes the bit rate of an open tty (a SCIP bit-rate search, SS): a classic Bxxx code when
+// there is one, termios2's plain number otherwise. Returns false when the driver refuses.
 bool set_tty_bit_rate(int fd, uint32_t bit_rate);
 
 }  // namespace icam::host

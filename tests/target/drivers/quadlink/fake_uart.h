@@ -30,6 +30,12 @@ class FakeUart final : public hal::Uart {
   size_t tx_free() const override { return tx_room; }
   uint32_t rx_overruns() const override { return 0; }
   uint32_t tx_overruns() const override { return tx_refused; }
+  // The quad link runs at one fixed rate; a driver that changes it is recorded here.
+  bool set_bit_rate(uint32_t bit_rate_bps) override {
+    bit_rate_bps_set = bit_rate_bps;
+    return bit_rate_bps != 0;
+  }
+  uint32_t bit_rate_bps_set = 0;
 
   void queue(const std::vector<uint8_t>& bytes) { rx.insert(rx.end(), bytes.begin(), bytes.end()); }
   std::vector<uint8_t> take_tx() {

@@ -137,7 +137,7 @@ TEST(ScipClientStream, PowerCycledUrgComesBackInScip11AndIsSwitchedAgain) {
   opt.scip11 = true;
   opt.pp_reply = wire::kPpUrg04lx;
   opt.motor_period_ms = 100;
-  opt.bytes_per_ms = 11.52;  // set to 115200 by hand (the driver does not send SS)
+  opt.bit_rate_bps = 19200;  // its default, at power-up and after the power cycle
   opt.stamp_offset_ms = 50000;
   drivers::ScipClientParams p = slam_params();
   p.model = drivers::ScipModel::kUrg04lx;
@@ -149,8 +149,12 @@ TEST(ScipClientStream, PowerCycledUrgComesBackInScip11AndIsSwitchedAgain) {
   ASSERT_TRUE(bench.run_until_scans(5, 5000));
   const Lines after = commands_after(*bench.sensor, off_ms + 1000);
   ASSERT_GE(after.size(), 5u);
-  EXPECT_EQ(Lines(after.end() - 5, after.end()),
-            (Lines{"QT", "SCIP2.0", "QT", "PP", "MD0044072504100"}));
+  // Found at 19200 (the empty line + QT of the search), switched to SCIP 2.0 and to 115200.
+  ASSERT_GE(after.size(), 7u);
+  EXPECT_EQ(Lines(after.end() - 7, after.end()),
+            (Lines{"", "QT", "SCIP2.0", "QT", "SS115200", "PP", "MD0044072504100"}));
+  EXPECT_EQ(bench.sensor->bit_rate_bps(), 115200u);
+  EXPECT_EQ(bench.counters().bit_rate_changes, 2u);  // at power-up and after the cycle
   // Its timer restarted from 0: a jump, yet the unwrapped stamps keep growing.
   EXPECT_EQ(bench.counters().stamp_jumps, 1u);
   EXPECT_LT(bench.scans[3].sensor_stamp_raw, bench.scans[2].sensor_stamp_raw);

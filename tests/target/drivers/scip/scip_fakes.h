@@ -1,12 +1,17 @@
 // A clock the test advances and a UART whose received bytes become readable at the times the
 // scripted sensor says (paced at the line's bit rate), with knobs for how the bytes are
 // handed over: at most N per read() call (1 = byte by byte) and a random budget per step.
+// Bit rates: each side has one (0: a line without, USB CDC). A byte sent at one rate and
+// sampled at another is what a UART makes of it, as in the rig's twin (UartGarbler): a
+// random byte, or nothing when the receiver is the slower side (it sees fewer, longer
+// frames: about receiver/sender of them).
 #pragma once
 #include <cstdint>
 #include <deque>
 #include <limits>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "target/hal/clock.h"
 #include "target/hal/uart.h"
@@ -33,8 +38,13 @@ class FakeUart final : public hal::Uart {
   explicit FakeUart(const FakeClock& clock) : clock_(clock) {}
 
   // --- the sensor's end ---
-  // Queues bytes that become readable at at_us (microseconds of the test's true time).
-  void deliver_at(uint64_t at_us, uint8_t b) { rx_.push_back({at_us, b}); }
+  // Queues bytes that become readable at at_us (microseconds of the test's true time),
+  // sent at sent_bps (0: no rate); garbled when read at another rate.
+  void deliver_at(uint64_t at_us, uint8_t b, uint32_t sent_bps = 0) {
+    rx_.push_back({at_us, b, sent_bps});
+  }
+  // The sensor's own UART rate: what the client's writes are sampled at.
+  uint32_t far_end_bit_rate_bps = 0;
   // Everything the client has written and the sensor has not taken yet.
   std::string take_written() {
     std::string s;
@@ -59,6 +69,10 @@ class FakeUart final : public hal::Uart {
     tx_budget_ = tx_space;
   }
   void seed(uint32_t s) { rng_.seed(s); }
+  // Rates above this are refused by set_bit_rate (a port that cannot run that fast).
+  uint32_t max_bit_rate_bps = std::numeric_limits<uint32_t>::max();
+  uint32_t bit_rate_bps() const { return bit_rate_bps_; }
+  std::vector<uint32_t> rates_set;  // every rate the client set, in order
 
   // --- hal::Uart ---
   size_t read(uint8_t* out, size_t max_bytes) override {
@@ -66,31 +80,57 @@ class FakeUart final : public hal::Uart {
     size_t n = 0;
     const size_t limit = std::min({max_bytes, max_bytes_per_read, step_budget_});
     while (n < limit && !rx_.empty() && rx_.front().at_us <= now_us) {
-      out[n++] = rx_.front().byte;
+      const TimedByte t = rx_.front();
       rx_.pop_front();
+      uint8_t b = t.byte;
+      if (!sample(t.sent_bps, bit_rate_bps_, &b)) continue;
+      out[n++] = b;
     }
     step_budget_ -= n;
     return n;
   }
   size_t write(const uint8_t* data, size_t size) override {
     const size_t n = std::min(size, tx_budget_);
-    tx_.append(reinterpret_cast<const char*>(data), n);
+    for (size_t i = 0; i < n; ++i) {
+      uint8_t b = data[i];
+      if (sample(bit_rate_bps_, far_end_bit_rate_bps, &b)) tx_.push_back(static_cast<char>(b));
+    }
     tx_budget_ -= n;
     tx_refused_ += static_cast<uint32_t>(size - n);
     return n;
   }
   uint32_t rx_overruns() const override { return 0; }
   uint32_t tx_overruns() const override { return tx_refused_; }
+  bool set_bit_rate(uint32_t bit_rate_bps) override {
+    if (bit_rate_bps == 0 || bit_rate_bps > max_bit_rate_bps) return false;
+    bit_rate_bps_ = bit_rate_bps;
+    rates_set.push_back(bit_rate_bps);
+    return true;
+  }
 
  private:
   struct TimedByte {
     uint64_t at_us;
     uint8_t byte;
+    uint32_t sent_bps;
   };
+  // What a receiver at receiver_bps makes of a byte sent at sender_bps: false when it sees
+  // no frame at all; otherwise *b, replaced by a random byte when the rates differ.
+  bool sample(uint32_t sender_bps, uint32_t receiver_bps, uint8_t* b) {
+    if (sender_bps == 0 || receiver_bps == 0 || sender_bps == receiver_bps) return true;
+    if (receiver_bps < sender_bps) {
+      const double seen = static_cast<double>(receiver_bps) / static_cast<double>(sender_bps);
+      if (std::uniform_real_distribution<double>(0.0, 1.0)(garble_rng_) >= seen) return false;
+    }
+    *b = static_cast<uint8_t>(std::uniform_int_distribution<int>(0, 255)(garble_rng_));
+    return true;
+  }
   const FakeClock& clock_;
   std::deque<TimedByte> rx_;
   std::string tx_;
   std::mt19937 rng_{1};
+  std::mt19937 garble_rng_{11};
+  uint32_t bit_rate_bps_ = 0;
   size_t step_budget_ = std::numeric_limits<size_t>::max();
   size_t tx_budget_ = std::numeric_limits<size_t>::max();
   uint32_t tx_refused_ = 0;

@@ -3,6 +3,7 @@
 // failures on request. Deliberately small and literal: it is the specification's voice in
 // the tests, so it shares no code with protocol/scip.
 #pragma once
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -38,10 +39,17 @@ class ScriptedSensor {
     std::string old_stream;         // an MD line the sensor is still streaming at start
     uint32_t stamp_offset_ms = 0;   // sensor timer = (board ms + offset) mod 2^24
     bool auto_blocks = true;        // false: MD is acknowledged, the test sends the blocks
+    // RS-232: the sensor's UART rate at power-up (bytes_per_ms follows it: 8N1); bytes at
+    // another rate are garbled both ways (FakeUart). 0: a USB sensor (SS answers 04).
+    uint32_t bit_rate_bps = 0;
+    // The rates SS accepts (scip2.md: the URG-04LX's, 38400 being "on some models").
+    std::vector<uint32_t> ss_rates = {19200, 57600, 115200, 250000, 500000, 750000};
   };
 
   ScriptedSensor(const FakeClock& clock, FakeUart& uart, Options options)
-      : clock_(clock), uart_(uart), opt_(std::move(options)), boots_in_scip11_(opt_.scip11) {
+      : clock_(clock), uart_(uart), opt_(std::move(options)), boots_in_scip11_(opt_.scip11),
+        boot_rate_bps_(opt_.bit_rate_bps) {
+    set_rate(opt_.bit_rate_bps);
     if (!opt_.old_stream.empty()) start_stream(opt_.old_stream, 0);
   }
 
@@ -63,7 +71,14 @@ class ScriptedSensor {
     stream_.active = false;
     opt_.scip11 = boots_in_scip11_;
     opt_.stamp_offset_ms = 0u - dead_until_ms;
+    set_rate(boot_rate_bps_);  // RS-232 models come back at their default rate
   }
+  // The sensor moves to another rate behind the client's back (another program's SS).
+  void move_rate(uint32_t bit_rate_bps) { set_rate(bit_rate_bps); }
+  uint32_t bit_rate_bps() const { return opt_.bit_rate_bps; }
+  // SS answers this status (2 characters) whatever the rate: the refusals 01/02/04, or "" for
+  // the sensor's own answer.
+  std::string ss_status;
   // Moves the sensor's timer (a reset, a glitch): later stamps are offset by this much.
   void shift_stamps(int32_t delta_ms) { opt_.stamp_offset_ms += static_cast<uint32_t>(delta_ms); }
   // Range of value i of block b (default: a gentle pattern with a few error codes).
@@ -124,12 +139,18 @@ class ScriptedSensor {
     uint32_t scan_start_ms = 0;  // step 0 of the next scan to send
   };
 
+  void set_rate(uint32_t bit_rate_bps) {
+    opt_.bit_rate_bps = bit_rate_bps;
+    uart_.far_end_bit_rate_bps = bit_rate_bps;
+    if (bit_rate_bps != 0) opt_.bytes_per_ms = bit_rate_bps / 10.0 / 1000.0;  // 8N1
+  }
+
   void queue(const std::string& bytes, uint32_t at_ms) {
     const double us_per_byte = 1000.0 / opt_.bytes_per_ms;
     uint64_t start = std::max<uint64_t>(uint64_t{at_ms} * 1000u, line_free_us_);
     for (size_t i = 0; i < bytes.size(); ++i) {
       uart_.deliver_at(start + static_cast<uint64_t>(static_cast<double>(i) * us_per_byte),
-                       static_cast<uint8_t>(bytes[i]));
+                       static_cast<uint8_t>(bytes[i]), opt_.bit_rate_bps);
     }
     line_free_us_ = start + static_cast<uint64_t>(static_cast<double>(bytes.size()) * us_per_byte);
   }
@@ -217,6 +238,8 @@ class ScriptedSensor {
     } else if (line.size() == 15 && line.compare(0, 2, "MD") == 0) {
       reply(line + "\n00P\n\n", now);
       if (opt_.auto_blocks) start_stream(line, now);
+    } else if (line.size() == 8 && line.compare(0, 2, "SS") == 0) {
+      on_ss(line, now);
     } else if (line == "TM2") {
       reply("TM2\n03S\n\n", now);  // 03: not in adjust mode
     } else if (line == "SCIP2.0") {
@@ -226,10 +249,27 @@ class ScriptedSensor {
     }
   }
 
+  // scip2.md: 00 ok (the new rate applies after the reply), 02 invalid rate, 03 already at
+  // that rate, 04 not supported (USB).
+  void on_ss(const std::string& line, uint32_t now) {
+    const uint32_t rate = digits(line, 2, 6);
+    std::string status = ss_status;
+    if (status.empty()) {
+      if (opt_.bit_rate_bps == 0) status = "04";
+      else if (std::find(opt_.ss_rates.begin(), opt_.ss_rates.end(), rate) == opt_.ss_rates.end())
+        status = "02";
+      else if (rate == opt_.bit_rate_bps) status = "03";
+      else status = "00";
+    }
+    reply(line + "\n" + wire::summed_line(status) + "\n", now);  // queued at the old rate
+    if (status == "00") set_rate(rate);
+  }
+
   const FakeClock& clock_;
   FakeUart& uart_;
   Options opt_;
   bool boots_in_scip11_;
+  uint32_t boot_rate_bps_;
   Stream stream_;
   std::string partial_;
   uint64_t line_free_us_ = 0;
