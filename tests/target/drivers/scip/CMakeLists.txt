@@ -8,5 +8,6 @@ icam_test(target_driver_scip_tests
     scip_client_connect_test.cpp
     scip_client_stream_test.cpp
     scip_client_soak_test.cpp
+    scip_client_bit_rate_test.cpp
   LIBS icam_target_driver_scip
   LABELS target)
