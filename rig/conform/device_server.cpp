@@ -40,6 +40,11 @@ void DeviceServer::loop() {
       if (r != rate) {
         rate = r;
         device_.board_bit_rate_changed(r);
+        // The device garbled these for the old rate (or not at all, at the right one); on a
+        // real line they would have been on the wire already or reach the client's UART
+        // at its new rate as garbage. Kept, a backlog paced at a slower new rate would feed
+        // the client seconds of stale garbage once it has found the right rate.
+        pending.clear();
       }
       for (;;) {
         const size_t n = link_.read_available(in);

@@ -164,6 +164,23 @@ Report run_scip_client_suite(const std::string& link_path, const ScipClientOptio
     return false;
   };
 
+  // The sensor streaming and the client quiet for settle_s: it is done reconnecting. A check
+  // that injects bytes into the sensor (as another program on the line would) waits for
+  // this, since the sensor's own stream runs on through a stall and "streaming" alone does
+  // not say the client is back: a client still searching bit rates would have the twin
+  // read the injection at its wrong rate, as garbage (the twin models the board's UART).
+  const auto wait_client_settled = [&](double bound_s) {
+    constexpr double settle_s = 0.5;
+    const double until = server.now_s() + bound_s;
+    while (server.now_s() < until) {
+      const auto lines = log.snapshot();
+      const double last = lines.empty() ? 0.0 : lines.back().t_s;
+      if (streaming() && server.now_s() - last >= settle_s) return true;
+      sleep_s(0.05);
+    }
+    return false;
+  };
+
   // Every line the client sent, over the whole run (also when the run ends early).
   const auto check_commands = [&] {
     size_t bad = 0, total = 0;
@@ -252,6 +269,7 @@ Report run_scip_client_suite(const std::string& link_path, const ScipClientOptio
 
   // 4. Time-adjust mode: the sensor is put into it behind the client's back; everything but
   // TM is refused (0E) until the client sends TM2.
+  (void)wait_client_settled(o.recover_bound_s);
   const double adj_from = server.now_s();
   server.with_device([&](devices::SerialDevice&) {
     const std::string inject = "QT\nTM0\n";
@@ -273,6 +291,7 @@ Report run_scip_client_suite(const std::string& link_path, const ScipClientOptio
                "no running stream after the power cycle");
     // 6. A wrong bit rate: the sensor moves to another rate behind the client's back (as if
     // another program had sent SS); scip2.md: a client tries the rates and switches with SS.
+    (void)wait_client_settled(o.recover_bound_s);
     uint32_t board = 0;
     try {
       board = link.bit_rate();

@@ -26,6 +26,11 @@ constexpr uint8_t kUnlimitedScans = 0;
 // malformed, so such a block is dropped and counted there.)
 constexpr scip::Status kStreamResumed{'9', '8'};
 
+// A probe that heard at least this many SCIP bytes per malformed one heard clean text: the
+// rate is right. Random bytes (a wrong rate) are 96 of 256 printable or LF, a ratio near
+// 0.6; a right rate with one noise byte in a block gives hundreds.
+constexpr uint16_t kCleanBytesPerGarbageByte = 8;
+
 // Bytes no SCIP reply contains: the sensor sends printable ASCII and LF only.
 bool is_malformed_byte(uint8_t b) { return b != '\n' && (b < 0x20 || b > 0x7E); }
 
@@ -119,6 +124,7 @@ void ScipClient::send(const scip::Command& cmd, Phase next, uint32_t now_ms) {
   phase_start_ms_ = now_ms;
   rx_since_send_ = false;
   garbage_since_send_ = 0;
+  clean_since_send_ = 0;
   // Both fail only for a command that cannot be written, which the geometry check rules
   // out; the time-out then restarts the connect.
   (void)parser_.expect(cmd);
@@ -257,10 +263,13 @@ void ScipClient::read_uart(uint32_t now_ms) {
     last_rx_ms_ = now_ms;
     if (!tx_pending_) rx_since_send_ = true;
     for (size_t i = 0; i < n; ++i) {
+      // Counted only once the command is out: earlier bytes answer the previous exchange.
+      const bool counted = !tx_pending_;
       if (is_malformed_byte(chunk[i])) {
         ++counters_.malformed_bytes;
-        // Counted only once the command is out: earlier ones answer the previous exchange.
-        if (!tx_pending_ && garbage_since_send_ < 0xFFFFu) ++garbage_since_send_;
+        if (counted && garbage_since_send_ < 0xFFFFu) ++garbage_since_send_;
+      } else if (counted && clean_since_send_ < 0xFFFFu) {
+        ++clean_since_send_;
       }
     }
     on_bytes(chunk, n, now_ms);
@@ -340,7 +349,16 @@ void ScipClient::check_timers(uint32_t now_ms) {
         ++counters_.timeouts;
         if (probing()) {
           last_fault_ = ScipFault::kReplyTimeout;
-          next_probe(now_ms);
+          // Clean SCIP text at this rate (a stream still running, our QT lost in a gap of
+          // the line): the rate is right, so QT is asked again here, not at the next rate.
+          const bool clean = clean_since_send_ >= params_.probe_garbage_bytes &&
+                             uint32_t{clean_since_send_} >=
+                                 uint32_t{kCleanBytesPerGarbageByte} * garbage_since_send_;
+          if (clean && attempts_ < kMaxAttempts) {
+            resend(now_ms);
+          } else {
+            next_probe(now_ms);
+          }
         } else {
           command_failed(ScipFault::kReplyTimeout, now_ms);
         }

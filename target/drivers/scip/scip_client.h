@@ -14,7 +14,8 @@
 //   bit rate:  RS-232 models (has_bit_rate) only. The UART starts at bit_rate_bps. When
 //              the connect's QT is not answered (nothing within reply_timeout_ms, or
 //              probe_garbage_bytes of bytes no reply contains, or probe_timeout_ms), the next
-//              rate of search_bit_rates_bps is set on the UART and an empty line + QT sent;
+//              rate of search_bit_rates_bps is set on the UART and an empty line + QT sent
+//              (unless what came was clean SCIP text: then QT is asked again at this rate);
 //              a sweep through every rate unheard starts the connect over at bit_rate_bps.
 //              Once QT is answered (after SCIP2.0 / TM2 if needed) at another rate: drain,
 //              SS<bit_rate_bps>; 00: the UART follows, quiet for bit_rate_settle_ms, then
@@ -160,6 +161,7 @@ class ScipClient {
   uint32_t last_progress_ms_ = 0;  // last accepted scan (or MD acknowledgement)
   uint16_t discard_quiet_ms_ = 0;  // the silence that ends the current flush or drain
   uint16_t garbage_since_send_ = 0;  // malformed bytes since the command went out
+  uint16_t clean_since_send_ = 0;    // and the others (printable, LF)
 
   // Bit rate.
   bool rate_control_ = false;    // an RS-232 model with a rate to keep (see the sequence)

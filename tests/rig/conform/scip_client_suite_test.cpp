@@ -97,12 +97,9 @@ Report run_firmware(const std::string& model, const std::string& laser_baud = "1
   return r;
 }
 
-// `except`: a check whose verdict is reported, not asserted (a known finding).
-void expect_no_failures(const Report& r, const std::string& except = "") {
+void expect_no_failures(const Report& r) {
   for (const auto& c : r.checks())
-    if (except.empty() || c.name.rfind(except, 0) != 0) {
-      EXPECT_NE(c.verdict, Verdict::kFail) << c.group << " / " << c.name << ": " << c.message;
-    }
+    EXPECT_NE(c.verdict, Verdict::kFail) << c.group << " / " << c.name << ": " << c.message;
 }
 
 TEST(ConformScipClient, FirmwarePassesAgainstUtm30lx) {
@@ -111,17 +108,29 @@ TEST(ConformScipClient, FirmwarePassesAgainstUtm30lx) {
   EXPECT_GE(r.count(Verdict::kPass), 6u);
 }
 
-// The firmware does not search bit rates (target/drivers/scip sends no SS): it is started at
-// the URG-04LX's default 19200. Started at 115200 it never connects, and when the sensor
-// moves to another rate it does not follow: "finds a wrong bit rate" is a finding, reported
-// in the table, not asserted here either way.
+// The SLAM board's configuration: the client keeps the line at 115200. The URG-04LX powers
+// up (and comes back from the power cycle) at 19200 in SCIP 1.1, so the client finds it by
+// its bit-rate search and moves it with SS each time; in step 6 the sensor is moved to 19200
+// behind its back and found again.
+TEST(ConformScipClient, FirmwarePassesAgainstUrg04lxFindingItsRate) {
+  const Report r = run_firmware("urg-04lx", "115200");
+  expect_no_failures(r);
+  for (const char* name : {"switches a SCIP 1.1 sensor with SCIP2.0", "streams again after a power cycle",
+                           "finds a wrong bit rate (the sensor moved to 19200 bit/s) and streams"}) {
+    const auto* c = r.find("connect", name);
+    ASSERT_NE(c, nullptr) << name;
+    EXPECT_EQ(c->verdict, Verdict::kPass) << name << ": " << c->message;
+  }
+}
+
+// Configured at the sensor's own default: step 6 moves it to 115200, a faster rate the
+// search must try, and SS019200 brings it back.
 TEST(ConformScipClient, FirmwarePassesAgainstUrg04lxAtItsDefaultRate) {
   const Report r = run_firmware("urg-04lx", "19200");
-  expect_no_failures(r, "finds a wrong bit rate");
-  ASSERT_NE(r.find("connect", "streams again after a power cycle"), nullptr);
-  const auto* c = r.find("connect", "switches a SCIP 1.1 sensor with SCIP2.0");
+  expect_no_failures(r);
+  const auto* c = r.find("connect", "finds a wrong bit rate (the sensor moved to 115200 bit/s) and streams");
   ASSERT_NE(c, nullptr);
-  EXPECT_EQ(c->verdict, Verdict::kPass);
+  EXPECT_EQ(c->verdict, Verdict::kPass) << c->message;
 }
 
 }  // namespace

@@ -115,6 +115,22 @@ TEST(ScipClientBitRate, SensorMovedBehindItsBackWhileStreamingIsFoundAgain) {
   EXPECT_LT(back_ms - moved_ms, 3000u);
 }
 
+// The first QT is lost (the line was dead) while the sensor's old stream runs on at the
+// right rate: clean SCIP text means the rate is right, so QT is asked again at it instead of
+// the search moving away from the sensor.
+TEST(ScipClientBitRate, CleanTextAtTheProbedRateKeepsTheRate) {
+  ScriptedSensor::Options opt = urg(115200);
+  opt.old_stream = "MD0044072501000";  // another program's request, cluster 1
+  ScipBench bench(opt, urg_params());
+  bench.sensor->dead_from_ms = 0;
+  bench.sensor->dead_until_ms = 1150;  // the flush ends at about 1140: QT goes out dead
+  ASSERT_TRUE(bench.run_until_scans(2, 4000));
+  EXPECT_EQ(bench.uart.rates_set, (Rates{115200}));
+  EXPECT_EQ(bench.counters().bit_rate_probes, 0u);
+  EXPECT_EQ(bench.counters().timeouts, 1u);
+  EXPECT_EQ(tail(clean_commands_after(*bench.sensor, 1150), 3), (Lines{"QT", "PP", kUrgMd}));
+}
+
 TEST(ScipClientBitRate, SearchWorksByteByByteInATenMillisecondLoop) {
   ScipBench bench(urg(19200, /*scip11=*/true), urg_params(), /*step_ms=*/10);
   bench.uart.max_bytes_per_read = 1;
