@@ -42,6 +42,18 @@ struct WireRates {
   uint32_t telemetry = 57600;
 };
 
+// A port the scenario names for a wire (`ports:`): a serial device for --target serial, the
+// pty's symlink path for --target external, or udp:[HOST:]PORT for the telemetry. The
+// command line's --laser-port, --vehicle-port, --telemetry-port win over it.
+struct PortName {
+  std::string name;
+  SourceRef source;
+};
+
+struct WirePorts {
+  std::optional<PortName> laser, vehicle, telemetry;
+};
+
 // Stick deflections in [-1, 1], from t_s until the next entry (or the give-back).
 struct StickCommand {
   double t_s = 0.0;
@@ -139,6 +151,7 @@ struct Scenario {
   std::map<std::string, VehicleOverride> vehicle_overrides;
   LaserModel laser = LaserModel::kUtm30lx;
   WireRates bit_rates;
+  WirePorts ports;
   std::vector<PilotEpisode> pilot;
   Disturbances disturbances;
   std::vector<FaultEntry> faults;  // ascending t_s

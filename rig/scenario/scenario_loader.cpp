@@ -92,6 +92,20 @@ void read_bit_rates(const Field& f, WireRates& r) {
   m.finish();
 }
 
+void read_ports(const Field& f, WirePorts& p) {
+  FieldMap m(f);
+  auto name = [](const Field& v) { return PortName{v.text(), v.source()}; };
+  if (auto v = m.optional("laser")) p.laser = name(*v);
+  if (auto v = m.optional("vehicle")) p.vehicle = name(*v);
+  if (auto v = m.optional("telemetry")) p.telemetry = name(*v);
+  m.finish();
+  // Only the telemetry comes over a WLAN module; the laser and the quad link are UARTs.
+  for (const auto* port : {&p.laser, &p.vehicle})
+    if (*port && (*port)->name.rfind("udp:", 0) == 0)
+      throw ScenarioError((*port)->source.file, (*port)->source.line, (*port)->source.key_path,
+                          "only the telemetry may be a UDP address, got '" + (*port)->name + "'");
+}
+
 LaserModel read_laser(const Field& f) {
   FieldMap m(f);
   const Field model = m.required("model");
@@ -334,6 +348,7 @@ Scenario parse_scenario(std::string_view yaml, const std::string& file_name,
   if (auto v = m.optional("vehicle_overrides")) read_overrides(*v, sc.vehicle_overrides);
   if (auto l = m.optional("laser")) sc.laser = read_laser(*l);
   if (auto b = m.optional("bit_rates")) read_bit_rates(*b, sc.bit_rates);
+  if (auto p = m.optional("ports")) read_ports(*p, sc.ports);
   if (auto p = m.optional("pilot")) sc.pilot = read_pilot(*p, sc.time_limit_s);
   if (auto d = m.optional("disturbances")) read_disturbances(*d, sc.time_limit_s, sc.disturbances);
   if (auto f = m.optional("faults")) sc.faults = read_faults(*f, sc.time_limit_s);

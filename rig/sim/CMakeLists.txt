@@ -6,6 +6,8 @@ icam_rig_library(rig_sim
   wire.cpp
   lockstep_master.cpp
   vehicle_overrides.cpp
+  port_plan.cpp
+  latency_summary.cpp
   mission.cpp)
 target_link_libraries(rig_sim PUBLIC
   rig_faults rig_transport rig_devices_hokuyo rig_devices_ar100b rig_devices_ground_station rig_physics

@@ -38,7 +38,12 @@
 #include "rig/sim/vehicle_overrides.h"
 #include "rig/sim/wire.h"
 #include "rig/transport/capture.h"
+#include "rig/sim/latency_summary.h"
 #include "rig/transport/pty_link.h"
+#include "rig/transport/reopening_link.h"
+#include "rig/transport/serial_port_link.h"
+#include "rig/transport/transport_error.h"
+#include "rig/transport/udp_link.h"
 #include "rig/world/ray_caster.h"
 
 namespace rig::sim {
@@ -52,7 +57,7 @@ constexpr double kTruthPeriodS = 0.02;      // s: ground truth at 50 Hz (the iss
 constexpr double kMissionGraceS = 2.0;      // s: after "mission complete", let the last map arrive
 constexpr double kProgressPeriodS = 1.0;    // s of wall time between progress lines
 constexpr double kPartialReportPeriodS = 5.0;  // s of simulated time between interim reports
-constexpr int kFirmwareWaitS = 120;            // s: --target pty waits this long for a firmware
+constexpr int kMaintainPeriods = 10;           // wall clock: check the ports every this many periods
 
 std::filesystem::path default_icam_host() {
   std::error_code ec;
@@ -86,18 +91,64 @@ std::string fmt(double v, int decimals = 3) {
   return b;
 }
 
+// One end of a wire on the rig's side: the link the Wire talks to, and what kind it is (a
+// cable pull closes a pty; a serial port that vanishes is reopened; UDP has no cable).
+struct WireEnd {
+  PortSpec spec;
+  std::unique_ptr<transport::ByteLink> link;
+  transport::PtyLink* pty = nullptr;
+  transport::ReopeningLink* reopening = nullptr;
+  // What the firmware is given: the pty's symlink, the serial device, udp:HOST:PORT.
+  std::string name() const { return pty ? pty->link_path().string() : link->name(); }
+};
+
+// A port that vanished or came back, noted by its link's listener and handled between
+// periods (the listener runs inside a Wire's read or write).
+struct PendingPortEvent {
+  std::string wire;
+  transport::PortEvent event;
+  std::string why;
+};
+
+// Opens a serial port through libserialport, 8N1 at the spec's rate, no flow control.
+std::unique_ptr<transport::ByteLink> open_serial_port(const PortSpec& spec) {
+  transport::SerialOptions o;
+  o.bit_rate = spec.bit_rate;
+  return std::make_unique<transport::SerialPortLink>(spec.path, o);
+}
+
+std::string shell_quote(const std::string& s) {
+  if (!s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789/._-:=,+@") == std::string::npos)
+    return s;
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
 class Mission {
  public:
-  Mission(const RunOptions& options, scenario::Scenario scenario)
-      : options_(options), scenario_(std::move(scenario)) {
+  Mission(const RunOptions& options, scenario::Scenario scenario, PortPlan plan)
+      : options_(options), scenario_(std::move(scenario)), plan_(std::move(plan)) {
     if (options_.seed) scenario_.seed = *options_.seed;
+    // The plan's rates (the scenario's, or the command line's) are the lines' rates.
+    scenario_.bit_rates = {plan_.laser.bit_rate, plan_.vehicle.bit_rate, plan_.telemetry.bit_rate};
   }
+
+  // Opens the serial ports and the UDP socket the plan names, before the run folder exists:
+  // a port that is wrong is the user's error. Throws TransportError.
+  void open_bench_links();
+  void open_bench_link(WireEnd& end);
 
   int run();
 
  private:
   void setup();
   void start_firmware();
+  // The firmware's arguments for these ports and this scenario (no program name, no --lockstep).
+  std::vector<std::string> firmware_args() const;
+  void open_pty(WireEnd& end, const std::filesystem::path& run_ports_dir);
+  // Wall clock: hang-ups on serial ports, reopening them, and the events they make.
+  void maintain_ports(double t_s, double now_s);
   void step_physics_ms(double t_s);
   // A cable pull (fault plan): the rig closes its side of the pty, counts nothing to it,
   // and reopens a new pair behind the same path when the cable is plugged back.
@@ -113,6 +164,7 @@ class Mission {
 
   RunOptions options_;
   scenario::Scenario scenario_;
+  PortPlan plan_;
   std::unique_ptr<RunRecord> record_;
   std::unique_ptr<world::RayCaster> caster_;
   std::unique_ptr<physics::Ar100bSim> physics_;
@@ -121,7 +173,8 @@ class Mission {
   std::unique_ptr<devices::ar100b::Ar100bDevice> vehicle_;
   std::unique_ptr<devices::ground_station::GroundStation> ground_;
   std::unique_ptr<transport::Capture> capture_;
-  std::unique_ptr<transport::PtyLink> laser_pty_, vehicle_pty_, telemetry_pty_;
+  WireEnd laser_end_, vehicle_end_, telemetry_end_;
+  std::vector<PendingPortEvent> port_events_;
   std::unique_ptr<Wire> laser_wire_, vehicle_wire_, telemetry_wire_;
   ChildProcess firmware_;
   int clock_fd_ = -1;
@@ -149,7 +202,56 @@ class Mission {
   std::chrono::steady_clock::time_point wall_start_;
   std::chrono::steady_clock::time_point last_progress_;
   double next_partial_report_s_ = kPartialReportPeriodS;
+  // Wall clock: what the per-port latency figures are made of (simulated = wall time there).
+  bool wall_clock_ = false;
+  uint64_t stream_blocks_seen_ = 0;
+  uint64_t vehicle_frames_seen_ = 0;
+  std::vector<double> scan_end_s_;           // the last byte of each MD block reaches the board
+  std::vector<double> vehicle_command_s_;    // a command frame from the nav board decoded
 };
+
+void Mission::open_bench_links() {
+  for (WireEnd* end : {&laser_end_, &vehicle_end_, &telemetry_end_}) {
+    const PortSpec& spec = end == &laser_end_ ? plan_.laser : end == &vehicle_end_ ? plan_.vehicle : plan_.telemetry;
+    end->spec = spec;
+    try {
+      open_bench_link(*end);
+    } catch (const transport::TransportError& e) {
+      // Say which wire and where it was named, before the transport's own words.
+      throw transport::TransportError(e.kind(), spec.wire + " (" + spec.origin + "): " + e.what());
+    }
+  }
+}
+
+void Mission::open_bench_link(WireEnd& end) {
+  const PortSpec& spec = end.spec;
+  if (spec.kind == PortKind::kSerial) {
+    const SerialOpener opener = options_.serial_opener ? options_.serial_opener : SerialOpener(open_serial_port);
+    auto link = std::make_unique<transport::ReopeningLink>(spec.path, [opener, spec] { return opener(spec); });
+    link->set_listener([this, wire = spec.wire](transport::PortEvent e, const std::string&, const std::string& why) {
+      port_events_.push_back({wire, e, why});
+    });
+    end.reopening = link.get();
+    end.link = std::move(link);
+  } else if (spec.kind == PortKind::kUdp) {
+    transport::UdpOptions o;
+    o.bind_address = spec.udp.host;
+    o.bind_port = spec.udp.port;
+    o.bit_rate = spec.bit_rate;
+    end.link = std::make_unique<transport::UdpLink>(o);
+  }
+}
+
+void Mission::open_pty(WireEnd& end, const std::filesystem::path& run_ports_dir) {
+  if (end.link) return;  // a serial port or UDP, already open
+  const auto path = end.spec.kind == PortKind::kPty ? std::filesystem::path(end.spec.path) : run_ports_dir / end.spec.wire;
+  auto pty = std::make_unique<transport::PtyLink>(path, end.spec.bit_rate);
+  // The firmware must not inherit the masters: a master it holds open is never closed, so a
+  // cable pull (PtyLink::close) would not hang its tty up.
+  ::fcntl(pty->fd(), F_SETFD, ::fcntl(pty->fd(), F_GETFD) | FD_CLOEXEC);
+  end.pty = pty.get();
+  end.link = std::move(pty);
+}
 
 void Mission::setup() {
   const auto dir = options_.out_dir.empty() ? default_run_dir(scenario_.name) : options_.out_dir;
@@ -160,6 +262,7 @@ void Mission::setup() {
                         {"scenario_file", scenario_.source_file},
                         {"seed", scenario_.seed},
                         {"clock", options_.target == Target::kHost ? "lockstep" : "wall"},
+                        {"target", options_.target == Target::kHost ? "host" : options_.target == Target::kExternal ? "external" : "serial"},
                         {"tick_s", options_.tick_s},
                         {"laser", scenario::to_string(scenario_.laser)},
                         {"versions", {{"benchrig", "0.1.0"}, {"quadlink", 1}, {"telemetry", 1}, {"lockstep", 1}}}};
@@ -213,22 +316,16 @@ void Mission::setup() {
 
   const auto ports = record_->path("ports");
   std::filesystem::create_directories(ports);
-  laser_pty_ = std::make_unique<transport::PtyLink>(ports / "laser", scenario_.bit_rates.laser);
-  vehicle_pty_ = std::make_unique<transport::PtyLink>(ports / "vehicle", scenario_.bit_rates.vehicle);
-  telemetry_pty_ = std::make_unique<transport::PtyLink>(ports / "telemetry", scenario_.bit_rates.telemetry);
-  // The firmware must not inherit the masters: a master it holds open is never closed, so a
-  // cable pull (PtyLink::close) would not hang its tty up.
-  for (const auto* pty : {laser_pty_.get(), vehicle_pty_.get(), telemetry_pty_.get()})
-    ::fcntl(pty->fd(), F_SETFD, ::fcntl(pty->fd(), F_GETFD) | FD_CLOEXEC);
+  for (WireEnd* end : {&laser_end_, &vehicle_end_, &telemetry_end_}) open_pty(*end, ports);
   transport::CaptureOptions capture;
   capture.comment = "scenario " + scenario_.name + ", seed " + std::to_string(scenario_.seed);
   capture_ = std::make_unique<transport::Capture>(record_->path("wires.pcapng"), capture);
   const uint32_t laser_id = capture_->add_wire("laser", "SCIP 2.0, Hokuyo twin <-> SLAM board", 0, scenario_.bit_rates.laser);
   const uint32_t vehicle_id = capture_->add_wire("vehicle", "quad link, AR100B twin <-> nav board", 1, scenario_.bit_rates.vehicle);
   const uint32_t telemetry_id = capture_->add_wire("telemetry", "telemetry, SLAM board -> ground station", 2, scenario_.bit_rates.telemetry);
-  laser_wire_ = std::make_unique<Wire>("laser", *laser_pty_, *hokuyo_, capture_.get(), laser_id);
-  vehicle_wire_ = std::make_unique<Wire>("vehicle", *vehicle_pty_, *vehicle_, capture_.get(), vehicle_id);
-  telemetry_wire_ = std::make_unique<Wire>("telemetry", *telemetry_pty_, *ground_, capture_.get(), telemetry_id);
+  laser_wire_ = std::make_unique<Wire>("laser", *laser_end_.link, *hokuyo_, capture_.get(), laser_id);
+  vehicle_wire_ = std::make_unique<Wire>("vehicle", *vehicle_end_.link, *vehicle_, capture_.get(), vehicle_id);
+  telemetry_wire_ = std::make_unique<Wire>("telemetry", *telemetry_end_.link, *ground_, capture_.get(), telemetry_id);
 
   {
     // The scenario's faults (rig/faults): hooks on the three wires, device faults, cables.
@@ -244,9 +341,9 @@ void Mission::setup() {
   }
   if (!hokuyo_noise_note_.empty()) std::cerr << "benchrig run: warning: " << hokuyo_noise_note_ << "\n";
   record_->event(0.0, "run_start", {{"scenario", scenario_.name}, {"seed", scenario_.seed},
-                                    {"laser_port", laser_pty_->link_path().string()},
-                                    {"vehicle_port", vehicle_pty_->link_path().string()},
-                                    {"telemetry_port", telemetry_pty_->link_path().string()}});
+                                    {"laser_port", laser_end_.name()},
+                                    {"vehicle_port", vehicle_end_.name()},
+                                    {"telemetry_port", telemetry_end_.name()}});
 }
 
 void Mission::start_firmware() {
@@ -258,22 +355,10 @@ void Mission::start_firmware() {
   const auto exe = options_.icam_host.empty() ? default_icam_host() : options_.icam_host;
   if (!std::filesystem::exists(exe))
     throw std::runtime_error("the firmware host build is not at " + exe.string() + " (build it, or pass --icam-host)");
-  std::vector<std::string> argv = {exe.string(),
-                                   "--laser", laser_pty_->link_path().string(),
-                                   "--vehicle", vehicle_pty_->link_path().string(),
-                                   "--telemetry", telemetry_pty_->link_path().string(),
-                                   "--laser-baud", std::to_string(scenario_.bit_rates.laser),
-                                   "--vehicle-baud", std::to_string(scenario_.bit_rates.vehicle),
-                                   "--telemetry-baud", std::to_string(scenario_.bit_rates.telemetry),
-                                   "--model", scenario::to_string(scenario_.laser),
-                                   "--altitude-m", fmt(scenario_.mission.altitude_m),
-                                   "--wall-distance-m", fmt(scenario_.mission.wall_distance_m),
-                                   "--speed-mps", fmt(scenario_.mission.speed_mps),
-                                   "--lockstep", std::to_string(sv[1])};
-  if (scenario_.mission.end.kind == scenario::EndKind::kTime) {
-    argv.push_back("--mission-time-s");
-    argv.push_back(fmt(scenario_.mission.end.after_s));
-  }
+  std::vector<std::string> argv = {exe.string()};
+  for (auto& a : firmware_args()) argv.push_back(std::move(a));
+  argv.push_back("--lockstep");
+  argv.push_back(std::to_string(sv[1]));
   firmware_.start(argv, {sv[1]});
   ::close(sv[1]);
   record_->event(0.0, "firmware_start", {{"pid", firmware_.pid()}, {"argv", argv}});
@@ -284,17 +369,61 @@ void Mission::start_firmware() {
   lockstep_->handshake(0);
 }
 
+std::vector<std::string> Mission::firmware_args() const {
+  std::vector<std::string> argv = {"--laser", laser_end_.name(),
+                                   "--vehicle", vehicle_end_.name(),
+                                   "--telemetry", telemetry_end_.name(),
+                                   "--laser-baud", std::to_string(scenario_.bit_rates.laser),
+                                   "--vehicle-baud", std::to_string(scenario_.bit_rates.vehicle),
+                                   "--telemetry-baud", std::to_string(scenario_.bit_rates.telemetry),
+                                   "--model", scenario::to_string(scenario_.laser),
+                                   "--altitude-m", fmt(scenario_.mission.altitude_m),
+                                   "--wall-distance-m", fmt(scenario_.mission.wall_distance_m),
+                                   "--speed-mps", fmt(scenario_.mission.speed_mps)};
+  if (scenario_.mission.end.kind == scenario::EndKind::kTime) {
+    argv.push_back("--mission-time-s");
+    argv.push_back(fmt(scenario_.mission.end.after_s));
+  }
+  return argv;
+}
+
+void Mission::maintain_ports(double t_s, double now_s) {
+  for (WireEnd* end : {&laser_end_, &vehicle_end_, &telemetry_end_})
+    if (end->reopening) end->reopening->maintain(now_s);
+  for (const auto& e : port_events_) {
+    Wire* w = e.wire == "laser" ? laser_wire_.get() : e.wire == "vehicle" ? vehicle_wire_.get() : telemetry_wire_.get();
+    const WireEnd& end = e.wire == "laser" ? laser_end_ : e.wire == "vehicle" ? vehicle_end_ : telemetry_end_;
+    // While the port is away nothing reaches the board and nothing is read from it; the
+    // devices run on (a real Hokuyo keeps scanning with its cable out).
+    w->set_connected(e.event == transport::PortEvent::kBack);
+    if (e.event == transport::PortEvent::kVanished) {
+      record_->event(t_s, "port_vanished", {{"wire", e.wire}, {"port", end.name()}, {"reason", e.why},
+                                            {"count", end.reopening->vanished_count()}});
+      std::fprintf(stderr, "\nbenchrig run: the %s port %s vanished (%s); reopening it when it is back\n", e.wire.c_str(),
+                   end.name().c_str(), e.why.c_str());
+    } else {
+      record_->event(t_s, "port_back", {{"wire", e.wire}, {"port", end.name()}, {"attempts", end.reopening->reopen_attempts()}});
+      std::fprintf(stderr, "\nbenchrig run: the %s port %s is back\n", e.wire.c_str(), end.name().c_str());
+    }
+  }
+  port_events_.clear();
+}
+
 void Mission::set_cable(const std::string& wire, bool connected, double t_s) {
   Wire* w = wire == "laser" ? laser_wire_.get() : wire == "vehicle" ? vehicle_wire_.get() : telemetry_wire_.get();
-  transport::PtyLink* pty = wire == "laser" ? laser_pty_.get() : wire == "vehicle" ? vehicle_pty_.get() : telemetry_pty_.get();
+  const WireEnd& end = wire == "laser" ? laser_end_ : wire == "vehicle" ? vehicle_end_ : telemetry_end_;
+  // A pty is closed (the firmware's tty hangs up) and a new one plugged in behind the same
+  // path; a serial port or UDP socket cannot be unplugged from here, so the rig only stops
+  // using it (nothing sent, nothing read) for the fault's duration.
   if (!connected) {
     w->set_connected(false);
-    pty->close();
+    if (end.pty) end.pty->close();
   } else {
-    pty->reopen();
+    if (end.pty) end.pty->reopen();
     w->set_connected(true);
   }
-  record_->event(t_s, connected ? "cable_plugged" : "cable_pulled", {{"wire", wire}, {"port", pty->link_path().string()}});
+  record_->event(t_s, connected ? "cable_plugged" : "cable_pulled",
+                 {{"wire", wire}, {"port", end.name()}, {"simulated", end.pty == nullptr}});
 }
 
 void Mission::step_physics_ms(double t_s) {
@@ -358,6 +487,18 @@ void Mission::advance_to(double t1_s) {
     laser_wire_->advance_device(physics_t_s_);
     vehicle_wire_->advance_device(physics_t_s_);
     telemetry_wire_->advance_device(physics_t_s_);
+    if (wall_clock_) {
+      // A new MD block has just been queued towards the board: its last byte arrives when
+      // the line to the board next goes idle.
+      if (hokuyo_->stream_blocks_sent() != stream_blocks_seen_) {
+        stream_blocks_seen_ = hokuyo_->stream_blocks_sent();
+        scan_end_s_.push_back(laser_wire_->to_board_idle_at_s());
+      }
+      if (vehicle_->link_stats().frames_good != vehicle_frames_seen_) {
+        vehicle_frames_seen_ = vehicle_->link_stats().frames_good;
+        vehicle_command_s_.push_back(physics_t_s_);
+      }
+    }
   }
   laser_wire_->deliver_to_board(t1_s);
   vehicle_wire_->deliver_to_board(t1_s);
@@ -441,6 +582,14 @@ void Mission::write_partial_report(double t_s) {
 
 int Mission::run() {
   try {
+    open_bench_links();
+  } catch (const transport::TransportError& e) {
+    // A port that does not exist, is not a serial port, is busy or refuses the rate: the
+    // user named it. Only the OS failing while opening is the rig's fault.
+    std::cerr << "benchrig run: " << e.what() << "\n";
+    return e.kind() == transport::ErrorKind::kIo ? cli::kRigFault : cli::kBadInput;
+  }
+  try {
     setup();
   } catch (const std::exception& e) {
     std::cerr << "benchrig run: cannot set up the run: " << e.what() << "\n";
@@ -454,7 +603,7 @@ int Mission::run() {
   wall_start_ = std::chrono::steady_clock::now();
   last_progress_ = wall_start_;
   double t_s = 0.0;
-  if (options_.target == Target::kPty) {
+  if (options_.target != Target::kHost) {
     t_s = run_wall_clock();
     sim_end_s_ = t_s;
     progress(t_s, true);
@@ -580,6 +729,41 @@ int Mission::finish() {
     record_->event(sim_end_s_, "faults", faults);
   }
 
+  if (wall_clock_) {
+    // Per-port figures of a wall-clock run. Simulated time is wall time here (the physics
+    // steps in real time from the firmware's first byte), so these are real latencies.
+    std::vector<double> pose_s, telemetry_gap_s;
+    for (const auto& p : ground_->pose_track()) pose_s.push_back(p.received_s);
+    nlohmann::json latency = {
+        {"what", "laser.scan_to_pose: from the last byte of the newest MD block the rig wrote to the laser "
+                 "port to each pose the board sent on the telemetry port; vehicle.command_interval and "
+                 "telemetry.pose_interval: between consecutive frames the board sent (their spread is the "
+                 "jitter); loop_late: how late the rig's 1 ms period ran"},
+        {"laser", {{"scan_to_pose", summarize_durations_ms(ages_since_latest(scan_end_s_, pose_s))},
+                   {"scans_written", scan_end_s_.size()}}},
+        {"vehicle", {{"command_interval", summarize_durations_ms(intervals(vehicle_command_s_))}}},
+        {"telemetry", {{"pose_interval", summarize_durations_ms(intervals(pose_s))}}},
+        {"loop_late", loop_jitter_}};
+    nlohmann::json ports = nlohmann::json::object();
+    for (const WireEnd* end : {&laser_end_, &vehicle_end_, &telemetry_end_}) {
+      nlohmann::json p = {{"port", end->name()}, {"bit_rate", end->spec.bit_rate}};
+      if (end->reopening)
+        p.update({{"vanished", end->reopening->vanished_count()}, {"reopened", end->reopening->reopened_count()},
+                  {"bytes_lost_while_away", end->reopening->bytes_lost_while_down()}, {"up_at_end", end->reopening->is_up()}});
+      ports[end->spec.wire] = p;
+    }
+    try {
+      std::ifstream in(record_->path("report.json"));
+      nlohmann::json j = nlohmann::json::parse(in);
+      j["latency"] = latency;
+      j["ports"] = ports;
+      record_->write_atomically("report.json", j.dump(2) + "\n");
+    } catch (const std::exception& e) {
+      record_->event(sim_end_s_, "report_error", {{"reason", std::string("latency: ") + e.what()}});
+    }
+    record_->event(sim_end_s_, "latency", latency);
+  }
+
   report::MapSvgInput svg;
   svg.plan = plan;
   svg.map = placed;
@@ -628,28 +812,38 @@ int Mission::finish() {
 }
 
 double Mission::run_wall_clock() {
-  // Real time: the boards (or a host build started by hand) keep their own clocks. The
-  // simulation starts when the firmware first speaks (its SCIP client's empty line or QT), so
-  // a firmware started a little later does not miss the start of the mission.
-  std::printf("ports (open these from the firmware, e.g. icam-host --laser %s --vehicle %s --telemetry %s):\n"
-              "  laser     %s\n  vehicle   %s\n  telemetry %s\nwaiting for the firmware...\n",
-              laser_pty_->link_path().c_str(), vehicle_pty_->link_path().c_str(),
-              telemetry_pty_->link_path().c_str(), laser_pty_->link_path().c_str(),
-              vehicle_pty_->link_path().c_str(), telemetry_pty_->link_path().c_str());
+  // Real time: the boards (or a host build started separately) keep their own clocks. The
+  // simulation starts when the firmware first speaks (its SCIP client's empty line or QT, or
+  // the nav board's first command), so a firmware started a little later misses nothing.
+  wall_clock_ = true;
+  std::string command = "icam-host";
+  for (const auto& a : firmware_args()) command += " " + shell_quote(a);
+  const bool serial = options_.target == Target::kSerial;
+  std::printf("%s\n  laser     %s\n  vehicle   %s\n  telemetry %s\n",
+              serial ? "the boards' ports:" : "ports (open these from the firmware):", laser_end_.name().c_str(),
+              vehicle_end_.name().c_str(), telemetry_end_.name().c_str());
+  std::printf("start the firmware: %s\n", command.c_str());
+  std::printf("waiting up to %s s for the boards to speak...\n", fmt(options_.firmware_wait_s, 0).c_str());
   std::fflush(stdout);
-  nlohmann::json ports = {{"laser", laser_pty_->link_path().string()},
-                          {"vehicle", vehicle_pty_->link_path().string()},
-                          {"telemetry", telemetry_pty_->link_path().string()}};
+  nlohmann::json ports = {{"laser", laser_end_.name()},
+                          {"vehicle", vehicle_end_.name()},
+                          {"telemetry", telemetry_end_.name()},
+                          {"firmware_args", firmware_args()}};
   record_->write_atomically("ports.json", ports.dump(2) + "\n");
   using clock = std::chrono::steady_clock;
   const auto wait_start = clock::now();
+  const auto wait_limit = std::chrono::duration<double>(options_.firmware_wait_s);
+  auto elapsed_s = [&] { return std::chrono::duration<double>(clock::now() - wait_start).count(); };
+  int waited_periods = 0;
   while (laser_wire_->collect_from_board(0.0) == 0 && vehicle_wire_->collect_from_board(0.0) == 0) {
-    if (g_signal != 0 || clock::now() - wait_start > std::chrono::seconds(kFirmwareWaitS)) {
+    if (g_signal != 0 || clock::now() - wait_start > wait_limit) {
       aborted_ = true;
       abort_reason_ = g_signal != 0 ? "interrupted while waiting for the firmware"
-                                    : "no firmware spoke on the ports within " + std::to_string(kFirmwareWaitS) + " s";
+                                    : "no firmware spoke on the ports within " + fmt(options_.firmware_wait_s, 0) +
+                                          " s (--wait-s)";
       return 0.0;
     }
+    if (++waited_periods % kMaintainPeriods == 0) maintain_ports(0.0, elapsed_s());
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   record_->event(0.0, "firmware_detected");
@@ -676,7 +870,9 @@ double Mission::run_wall_clock() {
       telemetry_wire_->collect_from_board(t_s);
       advance_to(next);
       t_s = next;
-      if (static_cast<int64_t>(std::llround(t_s / period_s)) % 100 == 0) {
+      const int64_t period_index = static_cast<int64_t>(std::llround(t_s / period_s));
+      if (period_index % kMaintainPeriods == 0) maintain_ports(t_s, elapsed_s());
+      if (period_index % 100 == 0) {
         laser_wire_->refresh_board_bit_rate();
         vehicle_wire_->refresh_board_bit_rate();
         telemetry_wire_->refresh_board_bit_rate();
@@ -702,6 +898,7 @@ double Mission::run_wall_clock() {
                     {"late_max_ms", lateness_s.back() * 1e3}, {"periods", lateness_s.size()}};
     record_->event(t_s, "wall_clock_jitter", loop_jitter_);
   }
+  maintain_ports(t_s, elapsed_s());
   return t_s;
 }
 
@@ -716,11 +913,14 @@ int run_mission(const RunOptions& options) {
     std::cerr << "benchrig run: " << e.what() << "\n";
     return cli::kBadInput;
   }
-  if (options.target == Target::kSerial) {
-    std::cerr << "benchrig run: --target serial is not implemented yet (host and pty are)\n";
+  PortPlan plan;
+  try {
+    plan = plan_ports(options.target, options.ports, scenario.ports, scenario.bit_rates);
+  } catch (const PortError& e) {
+    std::cerr << "benchrig run: " << e.what() << "\n";
     return cli::kBadInput;
   }
-  Mission mission(options, std::move(scenario));
+  Mission mission(options, std::move(scenario), std::move(plan));
   return mission.run();
 }
 

@@ -48,6 +48,8 @@ class Wire {
   void refresh_board_bit_rate();
 
   const WireStats& stats() const { return stats_; }
+  // When the last byte queued towards the board reaches it (the line is idle from then on).
+  double to_board_idle_at_s() const { return to_board_.idle_at_s(); }
   uint64_t bytes_lost_unplugged() const { return bytes_lost_unplugged_; }
   bool link_broken() const { return link_broken_; }
   const std::string& link_error() const { return link_error_; }

@@ -7,6 +7,7 @@ icam_rig_library(rig_transport
   pty_link.cpp
   serial_port_link.cpp
   udp_link.cpp
+  reopening_link.cpp
   pacer.cpp
   capture.cpp
 )

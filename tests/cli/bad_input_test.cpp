@@ -106,6 +106,8 @@ const std::vector<ScenarioCase> kScenarioCases{
     {"fault_after_time_limit", 0, "", "faults:\n  - {t_s: 200, target: laser, kind: cable_pull}", {":13:", "t_s"}},
     {"fault_bad_status", 0, "", "faults:\n  - {t_s: 5, target: laser, kind: error_code, params: {command: MD, status: \"0EE\"}}",
      {":13:", "status"}},
+    {"ports_udp_laser", 0, "", "ports: {laser: \"udp:5600\"}", {":12:", "only the telemetry"}},
+    {"ports_unknown_wire", 0, "", "ports: {gps: /dev/ttyUSB3}", {":12:", "gps"}},
     {"fault_rate_and_count", 0, "", "faults:\n  - {t_s: 5, target: laser, kind: drop_bytes, params: {rate: 0.1, count: 3}}",
      {":13:", "exactly one"}},
 };
@@ -153,7 +155,29 @@ const std::vector<CommandCase> kCommandCases{
     {"tick_too_long", "run SCENARIO --tick-ms 1000", {"--tick-ms"}},
     {"seed_text", "run SCENARIO --seed abc", {"--seed", "abc"}},
     {"option_without_value", "run SCENARIO --out", {"--out"}},
-    {"serial_target", "run SCENARIO --target serial", {"serial"}},
+    // --target serial: every port named, each one openable as a serial port.
+    {"serial_without_ports", "run SCENARIO --target serial", {"--target serial needs", "laser", "--laser-port"}},
+    {"serial_one_port_missing", "run SCENARIO --target serial --laser-port /dev/ttyNOPE0 --telemetry-port udp:0",
+     {"vehicle", "--vehicle-port"}},
+    {"serial_port_does_not_exist",
+     "run SCENARIO --target serial --laser-port /dev/ttyNOPE0 --vehicle-port /dev/ttyNOPE1 --telemetry-port udp:0",
+     {"/dev/ttyNOPE0", "does not exist"}},
+    {"serial_port_not_a_tty",
+     "run SCENARIO --target serial --laser-port /dev/null --vehicle-port /dev/ttyNOPE1 --telemetry-port udp:0",
+     {"/dev/null", "serial port"}},
+    {"serial_port_a_plain_file",
+     "run SCENARIO --target serial --laser-port SCENARIO --vehicle-port /dev/ttyNOPE1 --telemetry-port udp:0",
+     {"not a character device"}},
+    {"serial_same_port_twice",
+     "run SCENARIO --target serial --laser-port /dev/ttyUSB7 --vehicle-port /dev/ttyUSB7 --telemetry-port udp:0",
+     {"/dev/ttyUSB7", "--vehicle-port", "already uses"}},
+    {"udp_on_the_laser", "run SCENARIO --target external --laser-port udp:5600", {"--laser-port", "only the telemetry"}},
+    {"udp_bad_port", "run SCENARIO --target external --telemetry udp:127.0.0.1:99999", {"udp:127.0.0.1:99999", "0..65535"}},
+    {"udp_bad_host", "run SCENARIO --target external --telemetry udp:nowhere.invalid:5600", {"nowhere.invalid", "IP address"}},
+    {"port_for_host_target", "run SCENARIO --vehicle-port /tmp/vehicle", {"--vehicle-port", "--target external or serial"}},
+    {"pty_in_a_missing_folder", "run SCENARIO --target external --laser-port /no/such/dir/laser", {"--laser-port", "/no/such/dir"}},
+    {"baud_not_allowed", "run SCENARIO --target external --vehicle-baud 12345", {"--vehicle-baud", "12345"}},
+    {"wait_zero", "run SCENARIO --target external --wait-s 0", {"--wait-s"}},
 };
 
 class CommandLine : public ::testing::TestWithParam<CommandCase> {};
@@ -162,7 +186,8 @@ TEST_P(CommandLine, IsRefusedWithExitTwoAndWhat) {
   const CommandCase& c = GetParam();
   std::string args = c.args;
   const fs::path scenario = write_case("cli_base", 0, "", "");
-  if (auto at = args.find("SCENARIO"); at != std::string::npos) args.replace(at, 8, "'" + scenario.string() + "'");
+  for (auto at = args.find("SCENARIO"); at != std::string::npos; at = args.find("SCENARIO"))
+    args.replace(at, 8, "'" + scenario.string() + "'");
   const Result r = run(args);
   EXPECT_EQ(r.code, 2) << r.output;
   for (const auto& e : c.expected) EXPECT_NE(r.output.find(e), std::string::npos) << "expected '" << e << "' in: " << r.output;

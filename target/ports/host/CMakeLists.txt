@@ -1,6 +1,6 @@
 # The host port: hal::Uart over tty fds with the board's finite buffers, clocks, and the
 # icam-host program that runs both boards (lockstep with the rig, or wall clock).
-add_library(icam_port_host STATIC fd_uart.cpp tty.cpp)
+add_library(icam_port_host STATIC fd_uart.cpp tty.cpp udp_socket.cpp)
 set_target_properties(icam_port_host PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
 target_compile_options(icam_port_host PRIVATE ${ICAM_WARNINGS} ${ICAM_FIRMWARE_FLAGS})
 target_include_directories(icam_port_host PUBLIC ${PROJECT_SOURCE_DIR})

@@ -79,6 +79,9 @@ long FdUart::pump_rx() {
     }
     if (got < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) return taken;
     if (got < 0 && errno == EINTR) continue;
+    // A connected UDP socket (the telemetry over a WLAN module) reports an earlier datagram
+    // the peer's host refused here: the ground station is not listening (yet), not a hang-up.
+    if (got < 0 && errno == ECONNREFUSED) return taken;
     if (got == 0) {
       // A raw tty with VMIN 0 reads 0 both when nothing is waiting and after a hang-up;
       // only poll's POLLHUP tells them apart.
@@ -114,6 +117,12 @@ bool FdUart::pump_tx(uint64_t now_us, bool block) {
       continue;
     }
     if (w < 0 && errno == EINTR) continue;
+    if (w < 0 && errno == ECONNREFUSED) {
+      // UDP: nobody listened to an earlier datagram; the kernel reports it on this write,
+      // which sends nothing. The bytes are lost, as on air, and the line moves on.
+      sent += run;
+      continue;
+    }
     if (hung_up_ || (w < 0 && (errno == EIO || errno == EPIPE))) {
       // The line is cut: the rest of what is due goes nowhere and is not counted.
       if (!hung_up_) hang_up();

@@ -1,4 +1,5 @@
-// hal::Uart over a tty file descriptor (a pty from the rig, or a real serial port), with the
+// hal::Uart over a tty file descriptor (a pty from the rig, or a real serial port; or a
+// connected UDP socket for the telemetry over a WLAN module, udp_socket.h), with the
 // board's finite buffers: a receive ring that overruns when the application does not read in
 // time, and a transmit ring that drains at the line's bit rate as the clock advances. So the
 // host build sees the same back-pressure a board's UART gives it.

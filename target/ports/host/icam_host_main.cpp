@@ -18,6 +18,7 @@
 #include "target/ports/host/memory_uart.h"
 #include "target/ports/host/settable_clock.h"
 #include "target/ports/host/tty.h"
+#include "target/ports/host/udp_socket.h"
 
 namespace {
 
@@ -40,7 +41,9 @@ const char kUsage[] =
     "options:\n"
     "  --laser DEV           the Hokuyo (SCIP 2.0), SLAM board\n"
     "  --vehicle DEV         the AR100B quad link, nav board\n"
-    "  --telemetry DEV       the WLAN module's serial bridge to the ground station, SLAM board\n"
+    "  --telemetry DEV       the WLAN module's serial bridge to the ground station, SLAM board;\n"
+    "                        or udp:[HOST:]PORT to send it as UDP datagrams to the ground station\n"
+    "                        (HOST 127.0.0.1 unless given; numeric addresses only)\n"
     "  --board both|slam|nav run one board only (default both; the board link is in-process)\n"
     "  --boardlink DEV       the board link tty when running one board\n"
     "  --laser-baud N        bit rate of the laser tty (default 115200)\n"
@@ -145,13 +148,21 @@ int parse(int argc, char** argv, Options* o) {
   const bool nav = strcmp(o->board, "slam") != 0;
   if (slam && (o->laser == nullptr || o->telemetry == nullptr)) return usage_error("the SLAM board needs --laser and --telemetry", nullptr);
   if (nav && o->vehicle == nullptr) return usage_error("the nav board needs --vehicle", nullptr);
+  // Only the telemetry goes over a WLAN module; the laser, the quad link and the board link are UARTs.
+  const char* const uart_only[] = {o->laser, o->vehicle, o->boardlink};
+  for (const char* path : uart_only)
+    if (icam::host::is_udp_path(path)) return usage_error("only --telemetry may be udp:HOST:PORT, not", path);
+  if (o->lockstep_fd >= 0 && icam::host::is_udp_path(o->telemetry))
+    return usage_error("--lockstep needs a tty for --telemetry (the rig counts its bytes), not", o->telemetry);
   if (!(slam && nav) && o->boardlink == nullptr) return usage_error("one board alone needs --boardlink", nullptr);
   if (o->lockstep_fd >= 0 && !(slam && nav)) return usage_error("--lockstep runs both boards only", nullptr);
   return -1;
 }
 
 bool open_port(FdUart* uart, const char* path, uint32_t baud, const char* what) {
-  const int fd = icam::host::open_tty(path, baud);
+  // The WLAN module's UART is still paced at baud (FdUart); only its far side is UDP.
+  const bool udp = icam::host::is_udp_path(path);
+  const int fd = udp ? icam::host::open_udp(path) : icam::host::open_tty(path, baud);
   if (fd < 0) {
     fprintf(stderr, "icam-host: cannot open %s port %s at %u bit/s: %s\n", what, path, baud, strerror(errno));
     return false;

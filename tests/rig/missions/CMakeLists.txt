@@ -27,3 +27,26 @@ icam_mission(room room)
 # they complete (exp2, office) but fail their map criteria, because the firmware's x estimate
 # freezes at take-off when no wall across the corridor is in view (see the missions issue's
 # notes); they join this list when they pass, rather than sit here failing every CI run.
+
+# The wall clock against a firmware the rig did not start (`benchrig run --target external`):
+# the test starts icam-host itself from the command the rig prints, over ptys at named paths
+# (the room, 45 s) and with the telemetry as UDP datagrams (12 s).
+find_package(nlohmann_json REQUIRED)
+icam_test(mission_external_target_test
+  SOURCES external_target_test.cpp
+  LIBS nlohmann_json::nlohmann_json
+  LABELS mission
+  TIMEOUT 300)
+target_compile_definitions(mission_external_target_test PRIVATE
+  BENCHRIG_PATH="$<TARGET_FILE:benchrig>" ICAM_HOST_PATH="$<TARGET_FILE:icam-host>")
+add_dependencies(mission_external_target_test benchrig icam-host)
+
+# `--target serial` without hardware: the serial code path with ptys from the opener, a
+# telemetry port that vanishes mid-flight and comes back (14 s of flight).
+icam_test(mission_serial_path_test
+  SOURCES serial_path_test.cpp
+  LIBS rig_sim nlohmann_json::nlohmann_json
+  LABELS mission
+  TIMEOUT 300)
+target_compile_definitions(mission_serial_path_test PRIVATE ICAM_HOST_PATH="$<TARGET_FILE:icam-host>")
+add_dependencies(mission_serial_path_test icam-host)

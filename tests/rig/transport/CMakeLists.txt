@@ -6,5 +6,6 @@ icam_test(rig_transport_test
     serial_port_link_test.cpp
     udp_link_test.cpp
     capture_test.cpp
+    reopening_link_test.cpp
   LIBS rig_transport
   LABELS rig)
