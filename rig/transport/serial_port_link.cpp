@@ -92,7 +92,7 @@ SerialPortLink::SerialPortLink(const std::string& port_name, const SerialOptions
   if (sp_get_port_by_name(port_name.c_str(), &port_) != SP_OK) {
     port_ = nullptr;
     fail(ErrorKind::kNotASerialPort, port_name,
-         "the system does not list it as a serial port (a pty? use the pty transport)");
+         "the system does not list it as a serial port (a pty? benchrig run --target external drives ptys)");
   }
   try {
     check(sp_open(port_, SP_MODE_READ_WRITE), port_name, "open", ErrorKind::kNotASerialPort);

@@ -54,13 +54,20 @@ TEST(ExternalTarget, RoomWallClockFliesAgainstASeparateFirmware) {
   const auto ports_json = read_json(out / "ports.json");
   EXPECT_EQ(ports_json.value("laser", ""), (ports / "laser").string());
   EXPECT_EQ(ports_json.value("telemetry", ""), (ports / "telemetry").string());
-  EXPECT_TRUE(fs::is_symlink(ports / "vehicle"));
-  // Per-port figures of a wall-clock run: poses came back after scans, commands at a period.
+  bool named_vehicle = false;
+  for (std::size_t i = 0; i + 1 < f.firmware_argv.size(); ++i)
+    named_vehicle |= f.firmware_argv[i] == "--vehicle" && f.firmware_argv[i + 1] == (ports / "vehicle").string();
+  EXPECT_TRUE(named_vehicle) << "the firmware was started on the named vehicle pty";
+  EXPECT_FALSE(fs::exists(fs::symlink_status(ports / "laser"))) << "the rig removes its symlinks at the end";
+  // Per-port figures of a wall-clock run (the board scans and sends a pose about 5 times a
+  // second in this room): poses came back after scans, within a scan period; commands came.
   ASSERT_TRUE(report.contains("latency")) << report.dump(2);
   const auto& latency = report["latency"];
-  EXPECT_GT(latency["laser"]["scan_to_pose"].value("samples", 0), 100) << latency.dump(2);
-  EXPECT_GT(latency["laser"]["scan_to_pose"].value("p50_ms", 0.0), 0.0) << latency.dump(2);
-  EXPECT_GT(latency["vehicle"]["command_interval"].value("samples", 0), 100) << latency.dump(2);
+  const auto& scan_to_pose = latency["laser"]["scan_to_pose"];
+  EXPECT_GT(scan_to_pose.value("samples", 0), 150) << latency.dump(2);
+  EXPECT_GT(scan_to_pose.value("p50_ms", 0.0), 0.0) << latency.dump(2);
+  EXPECT_LT(scan_to_pose.value("p50_ms", 1e9), 200.0) << latency.dump(2);
+  EXPECT_GT(latency["vehicle"]["command_interval"].value("samples", 0), 150) << latency.dump(2);
   bool detected = false;
   for (const auto& e : read_events(out)) detected |= e.value("kind", "") == "firmware_detected";
   EXPECT_TRUE(detected);
@@ -99,10 +106,12 @@ TEST(ExternalTarget, TelemetryOverUdp) {
   // The ground station got the board's frames through the socket, and rebuilt its track.
   ASSERT_TRUE(report["wires"].contains("telemetry")) << report.dump(2);
   const auto& w = report["wires"]["telemetry"];
-  EXPECT_GT(w.value("bytes_board_to_rig", 0), 10000) << w.dump();
+  EXPECT_GT(w.value("bytes_board_to_rig", 0), 3000) << w.dump();
   EXPECT_GT(w.value("frames_good", 0), 100) << w.dump();
-  EXPECT_GT(line_count(out / "board_pose.csv"), 100u);
-  EXPECT_GT(report["latency"]["telemetry"]["pose_interval"].value("samples", 0), 100);
+  EXPECT_EQ(w.value("checksum_errors", -1), 0) << w.dump();
+  // About 5 poses a second for 12 s of mission.
+  EXPECT_GT(line_count(out / "board_pose.csv"), 40u);
+  EXPECT_GT(report["latency"]["telemetry"]["pose_interval"].value("samples", 0), 40);
 }
 
 }  // namespace

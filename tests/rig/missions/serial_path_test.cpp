@@ -89,7 +89,8 @@ TEST(SerialTarget, FliesOverTheSerialPathAndSurvivesAVanishedPort) {
   while (!fs::exists(out / "ports.json") && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(20ms);
   if (fs::exists(out / "ports.json")) {
     std::vector<std::string> argv = {ICAM_HOST_PATH};
-    for (const auto& a : icam_test::read_json(out / "ports.json")["firmware_args"]) argv.push_back(a.get<std::string>());
+    const auto ports = icam_test::read_json(out / "ports.json");
+    for (const auto& a : ports["firmware_args"]) argv.push_back(a.get<std::string>());
     firmware = icam_test::spawn(argv, -1, out.string() + ".firmware.log");
   }
   // Pull the telemetry adapter a few seconds into the flight, plug it back 1.5 s later.
