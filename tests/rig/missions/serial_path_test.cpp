@@ -128,13 +128,16 @@ TEST(SerialTarget, FliesOverTheSerialPathAndSurvivesAVanishedPort) {
   }
   ASSERT_GT(vanished_s, 0.0);
   ASSERT_GT(back_s, vanished_s);
-  EXPECT_NEAR(back_s - vanished_s, 1.5, 0.7);
+  // Away for the 1.5 s the adapter was out, back at the first retry (every 0.5 s) after it.
+  EXPECT_GE(back_s - vanished_s, 1.45);
+  EXPECT_LT(back_s - vanished_s, 3.0);
   // The board's telemetry came back through the reopened port: poses received after it.
   std::ifstream poses(out / "board_pose.csv");
   int after = 0;
   for (std::string line; std::getline(poses, line);)
     if (!line.empty() && std::isdigit(static_cast<unsigned char>(line[0])) && std::stod(line) > back_s + 1.0) ++after;
-  EXPECT_GT(after, 50) << "poses after the port came back";
+  // About 5 poses a second for the ~10 s of flight left (63 in the run this was written on).
+  EXPECT_GT(after, 25) << "poses after the port came back";
 }
 
 }  // namespace

@@ -68,7 +68,7 @@ TEST(SerialPort, APtyIsRefusedWithAPointerToThePtyTransport) {
     FAIL() << "libserialport opened a pty";
   } catch (const TransportError& e) {
     EXPECT_EQ(e.kind(), ErrorKind::kNotASerialPort);
-    EXPECT_NE(std::string(e.what()).find("pty transport"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("--target external"), std::string::npos) << e.what();
   }
 }
 
