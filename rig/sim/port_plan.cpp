@@ -150,17 +150,4 @@ PortPlan plan_ports(Target target, const PortRequest& request, const scenario::W
   return plan;
 }
 
-std::string describe(const PortSpec& spec) {
-  switch (spec.kind) {
-    case PortKind::kUdp: {
-      const bool v6 = spec.udp.host.find(':') != std::string::npos;
-      return std::string(kUdpPrefix) + (v6 ? "[" + spec.udp.host + "]" : spec.udp.host) + ":" + std::to_string(spec.udp.port);
-    }
-    case PortKind::kRunFolderPty: return "<run folder>/ports/" + spec.wire;
-    case PortKind::kPty:
-    case PortKind::kSerial: break;
-  }
-  return spec.path;
-}
-
 }  // namespace rig::sim

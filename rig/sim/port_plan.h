@@ -64,7 +64,4 @@ UdpAddress parse_udp_address(const std::string& text, const std::string& origin)
 PortPlan plan_ports(Target target, const PortRequest& request, const scenario::WirePorts& scenario_ports,
                     const scenario::WireRates& scenario_rates);
 
-// "udp:HOST:PORT", the device, or the symlink: what a user passes to the firmware.
-std::string describe(const PortSpec& spec);
-
 }  // namespace rig::sim

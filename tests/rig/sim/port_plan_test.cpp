@@ -69,7 +69,7 @@ TEST(PortPlan, ExternalPlacesPtysWhereNamedAndTakesUdpTelemetry) {
   EXPECT_EQ(plan.vehicle.kind, PortKind::kRunFolderPty);
   EXPECT_EQ(plan.telemetry.kind, PortKind::kUdp);
   EXPECT_EQ(plan.telemetry.udp.port, 5601);
-  EXPECT_EQ(describe(plan.telemetry), "udp:127.0.0.1:5601");
+  EXPECT_EQ(plan.telemetry.udp.host, "127.0.0.1");
 }
 
 TEST(PortPlan, ExternalRefusesAPtyInAMissingFolderOrOverARealFile) {
