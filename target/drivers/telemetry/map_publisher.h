@@ -6,7 +6,9 @@
 // (on request or after such a gap) go out over as many calls as the line needs.
 //
 // No journal needed from the map: the publisher keeps its own sorted copy of what it sent
-// (Capacity lines). Header-only template: the capacity is the map's.
+// (Capacity lines). The map now is sorted in the caller's buffer, not in a second copy of
+// the map here: on the SLAM board every map-sized copy is 10 KiB of its RAM.
+// Header-only template: the capacity is the map's.
 #pragma once
 #include <stddef.h>
 #include <stdint.h>
@@ -29,9 +31,12 @@ struct MapPublisherCounters {
 template <size_t Capacity>
 class MapPublisher {
  public:
-  // The board's map now (any order, unique ids). Sends changes and the checksum.
-  void publish(const telemetry::MapLineData* lines, size_t count, FramedPort& port) {
-    sort_into_scratch(lines, count);
+  // The board's map now, in lines[0..count) (any order, unique ids): sorted by id in place
+  // (the buffer is the caller's scratch), a duplicate id dropped and counted. Sends the
+  // changes and the checksum.
+  void publish(telemetry::MapLineData* lines, size_t count, FramedPort& port) {
+    scratch_ = lines;
+    sort_in_place(count);
     const size_t changes = count_changes();
     if (changes > 0 && snapshot_active_) {
       snapshot_active_ = false;  // the map changed under it: start over at the new revision
@@ -90,25 +95,24 @@ class MapPublisher {
   const MapPublisherCounters& counters() const { return counters_; }
 
  private:
-  void sort_into_scratch(const telemetry::MapLineData* lines, size_t count) {
+  void sort_in_place(size_t count) {
+    if (count > Capacity) {
+      counters_.lines_refused += static_cast<uint32_t>(count - Capacity);
+      count = Capacity;
+    }
     scratch_count_ = 0;
     for (size_t i = 0; i < count; ++i) {
-      if (scratch_count_ == Capacity) {
-        counters_.lines_refused += static_cast<uint32_t>(count - i);
-        break;
-      }
-      // Insertion by id: maps change little between steps, so this stays cheap.
+      // Insertion by id into scratch_[0..scratch_count_), which never passes i: maps change
+      // little between steps and arrive nearly in order, so this stays cheap.
+      const telemetry::MapLineData line = scratch_[i];
       size_t k = scratch_count_;
-      while (k > 0 && scratch_[k - 1].id > lines[i].id) {
-        scratch_[k] = scratch_[k - 1];
-        --k;
-      }
-      if (k > 0 && scratch_[k - 1].id == lines[i].id) {
-        for (size_t j = k; j < scratch_count_; ++j) scratch_[j] = scratch_[j + 1];  // undo the shift
+      while (k > 0 && scratch_[k - 1].id > line.id) --k;
+      if (k > 0 && scratch_[k - 1].id == line.id) {
         ++counters_.duplicate_ids;
         continue;
       }
-      scratch_[k] = lines[i];
+      for (size_t j = scratch_count_; j > k; --j) scratch_[j] = scratch_[j - 1];
+      scratch_[k] = line;
       ++scratch_count_;
     }
   }
@@ -166,7 +170,7 @@ class MapPublisher {
 
   telemetry::MapLineData sent_[Capacity] = {};     // what the ground station holds, by id
   size_t sent_count_ = 0;
-  telemetry::MapLineData scratch_[Capacity + 1] = {};  // the map now, by id (+1: insertion slot)
+  telemetry::MapLineData* scratch_ = nullptr;  // the map now, by id (the caller's buffer, in publish())
   size_t scratch_count_ = 0;
   uint32_t revision_ = 0;
   bool snapshot_pending_ = false;

@@ -80,7 +80,7 @@ void run(uint32_t seed, double loss_per_byte, bool busy_line) {
     const bool lossy = step < 120;
     board.step(rng);
     uart.tx_room = (busy_line && lossy && rng() % 4 == 0) ? 100 : (1 << 20);
-    const auto lines = board.lines();
+    auto lines = board.lines();  // publish() sorts it in place
     publisher.publish(lines.data(), lines.size(), client.port());
     for (int k = 0; k < 10; ++k) {
       clock.ms = uint32_t(step * 1000 + k * 100);

@@ -51,7 +51,7 @@ struct Fixture {
   drivers::TelemetryClient client{uart, clock, tl::kSourceSlamBoard};
   drivers::MapPublisher<32> publisher;
   Seen seen;
-  void publish(const std::vector<tl::MapLineData>& map) {
+  void publish(std::vector<tl::MapLineData> map) {  // a copy: publish() sorts it in place
     publisher.publish(map.data(), map.size(), client.port());
     seen.take(uart);
   }
