@@ -1,12 +1,16 @@
 #include "rig/faults/fault_plan.h"
 
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
 #include <limits>
 #include <set>
 
+#include <Eigen/Geometry>
+
 #include "rig/faults/wire_faults.h"
 #include "rig/scenario/scenario_error.h"
+#include "rig/world/world_error.h"
 
 namespace rig::faults {
 
@@ -15,13 +19,25 @@ namespace {
 constexpr double kForever = std::numeric_limits<double>::infinity();
 constexpr double kDefaultNoiseBurstS = 0.05;  // s: a burst of interference
 constexpr double kDefaultRebootOffS = 0.5;    // s: power off before the sensor restarts
+constexpr double kMaxGustWindMps = 10.0;      // m/s: as disturbances.gusts[].wind_mps
+constexpr double kMaxGustAccelMps2 = 5.0;     // m/s^2: above full stick (g tan 17.5 deg = 3.1)
+constexpr double kDefaultDoorOpeningS = 1.0;  // s: a door pushed open by hand
+constexpr double kMaxDoorOpeningS = 60.0;     // s
+constexpr double kMaxDoorSwingDeg = 180.0;    // deg, either way
+constexpr double kMaxDoorSlideM = 20.0;       // m, either way
+// s: a moving door is re-placed at most this often (200 Hz, five times the UTM-30LX's scan
+// rate: a 1 m door swinging 90 deg in 1 s moves under 1 cm between placements). Each
+// placement re-validates the world and rebuilds the caster's copy.
+constexpr double kDoorUpdatePeriodS = 0.005;
+constexpr double kDegToRad = M_PI / 180.0;
 
 const std::set<std::string> kWires = {"laser", "vehicle", "telemetry"};
+const std::set<std::string> kTargets = {"laser", "vehicle", "telemetry", "world"};
 
 struct Kind {
   std::string name;
   bool on_wires;        // any of the three wires
-  std::string device;   // "laser" or "vehicle" for device faults, "" for wire faults
+  std::string device;   // "laser", "vehicle" or "world" for device faults, "" for wire faults
   std::set<std::string> params;
 };
 
@@ -55,6 +71,8 @@ const std::vector<Kind>& kinds() {
       {"battery_sag", false, "vehicle", {"drop_v"}},
       {"transmitter_loss", false, "vehicle", {}},
       {"pilot_take_over", false, "vehicle", {"u_x", "u_y", "u_z", "u_yaw"}},
+      {"gust", false, "world", {"wind_x_mps", "wind_y_mps", "accel_x_mps2", "accel_y_mps2"}},
+      {"door", false, "world", {"wall", "swing_deg", "slide_m", "hinge", "opening_s"}},
   };
   return k;
 }
@@ -72,8 +90,8 @@ std::string join(const std::set<std::string>& s) {
 }
 
 const Kind& kind_of(const scenario::FaultEntry& e) {
-  if (kWires.count(e.target) == 0)
-    refuse(e, "target", "unknown fault target '" + e.target + "' (laser, vehicle, telemetry)");
+  if (kTargets.count(e.target) == 0)
+    refuse(e, "target", "unknown fault target '" + e.target + "' (" + join(kTargets) + ")");
   for (const Kind& k : kinds()) {
     if (k.name != e.kind) continue;
     if (k.on_wires ? kWires.count(e.target) == 0 : k.device != e.target)
@@ -184,14 +202,58 @@ void check(const scenario::FaultEntry& e, WireFaultRule* rule, const scenario::W
   } else if (n == "pilot_take_over") {
     for (const char* p : {"u_x", "u_y", "u_z", "u_yaw"}) number(e, p, 0, -1, 1);
     if (!e.duration_s) refuse(e, "duration_s", "pilot_take_over needs duration_s (when the pilot gives back)");
+  } else if (n == "gust") {
+    if (!e.duration_s) refuse(e, "duration_s", "gust needs duration_s (how long it blows)");
+    const double wx = number(e, "wind_x_mps", 0, -kMaxGustWindMps, kMaxGustWindMps);
+    const double wy = number(e, "wind_y_mps", 0, -kMaxGustWindMps, kMaxGustWindMps);
+    const double ax = number(e, "accel_x_mps2", 0, -kMaxGustAccelMps2, kMaxGustAccelMps2);
+    const double ay = number(e, "accel_y_mps2", 0, -kMaxGustAccelMps2, kMaxGustAccelMps2);
+    if (std::hypot(wx, wy) > kMaxGustWindMps)
+      refuse(e, "params", "the gust's wind must be at most " + std::to_string(kMaxGustWindMps) + " m/s, got " +
+                              std::to_string(std::hypot(wx, wy)));
+    if (std::hypot(ax, ay) > kMaxGustAccelMps2)
+      refuse(e, "params", "the gust's push must be at most " + std::to_string(kMaxGustAccelMps2) + " m/s^2, got " +
+                              std::to_string(std::hypot(ax, ay)));
+    if (wx == 0 && wy == 0 && ax == 0 && ay == 0)
+      refuse(e, "params", "gust needs a wind (wind_x_mps, wind_y_mps) or a push (accel_x_mps2, accel_y_mps2)");
+  } else if (n == "door") {
+    if (e.params.count("wall") == 0) refuse(e, "params", "door needs parameter 'wall' (the id of the wall that moves)");
+    if (text(e, "wall", "").empty()) refuse(e, "params.wall", "must be a wall id, got ''");
+    const bool swing = e.params.count("swing_deg") != 0, slide = e.params.count("slide_m") != 0;
+    if (swing == slide) refuse(e, "params", "door needs exactly one of 'swing_deg' and 'slide_m'");
+    const double amount = swing ? number(e, "swing_deg", 0, -kMaxDoorSwingDeg, kMaxDoorSwingDeg)
+                                : number(e, "slide_m", 0, -kMaxDoorSlideM, kMaxDoorSlideM);
+    if (amount == 0) refuse(e, swing ? "params.swing_deg" : "params.slide_m", "must not be 0 (the door would not move)");
+    if (e.params.count("hinge")) {
+      if (!swing) refuse(e, "params.hinge", "only a swinging door has a hinge (remove it, or give swing_deg)");
+      const std::string h = text(e, "hinge", "from");
+      if (h != "from" && h != "to") refuse(e, "params.hinge", "must be from or to (the wall's end it turns about), got '" + h + "'");
+    }
+    const double opening_s = number(e, "opening_s", kDefaultDoorOpeningS, 0, kMaxDoorOpeningS);
+    if (e.duration_s && *e.duration_s < opening_s)
+      refuse(e, "duration_s", "a door that closes again must stay at least opening_s (" + std::to_string(opening_s) +
+                                  " s) to open, got " + std::to_string(*e.duration_s));
   }
   if (rule) *rule = r;
 }
 
+// The index of a door's wall in the world; refuses an id the world does not have.
+std::size_t door_wall(const scenario::FaultEntry& e, const world::World& w) {
+  const std::string id = text(e, "wall", "");
+  try {
+    return w.index_of(id);
+  } catch (const world::WorldError&) {
+    refuse(e, "params.wall", "the world has no wall with id '" + id + "' (doors name a wall by its id: in the world file)");
+  }
+}
+
 }  // namespace
 
-void validate_faults(const std::vector<scenario::FaultEntry>& entries) {
-  for (const auto& e : entries) check(e, nullptr, scenario::WireRates{});
+void validate_faults(const std::vector<scenario::FaultEntry>& entries, const world::World* world) {
+  for (const auto& e : entries) {
+    check(e, nullptr, scenario::WireRates{});
+    if (world && e.kind == "door") door_wall(e, *world);
+  }
 }
 
 FaultPlan::FaultPlan(const std::vector<scenario::FaultEntry>& entries, uint64_t seed, const scenario::WireRates& rates,
@@ -216,6 +278,11 @@ FaultPlan::FaultPlan(const std::vector<scenario::FaultEntry>& entries, uint64_t 
     const Kind& k = kind_of(e);
     if (k.device == "laser" && !targets_.hokuyo) refuse(e, "target", "this run has no Hokuyo to fail");
     if (k.device == "vehicle" && !targets_.vehicle) refuse(e, "target", "this run has no AR100B to fail");
+    if (e.kind == "gust" && !targets_.physics) refuse(e, "target", "this run has no physics for the gust to blow on");
+    if (e.kind == "door") {
+      if (!targets_.world) refuse(e, "target", "this run has no world for the door to move in");
+      door_wall(e, *targets_.world);
+    }
     if (e.kind == "cable_pull" && !targets_.cable) refuse(e, "kind", "this run cannot pull cables");
     if (k.on_wires || e.kind == "link_loss") {
       rule.injected = &r.injected;
@@ -263,7 +330,52 @@ void FaultPlan::step(double t_s) {
       emit(t_s, "fault_end", r);
     }
     if (r.watch_recovery) watch(r, t_s);
+    if (r.counting) r.injected = device_count(r.entry.kind) - r.device_count_before;
   }
+  move_doors(t_s);
+}
+
+uint64_t FaultPlan::device_count(const std::string& kind) const {
+  const auto* h = targets_.hokuyo;
+  if (!h) return 0;
+  const auto& f = h->faults();
+  if (kind == "stuck_ranges") return f.stuck_scans_sent;
+  if (kind == "repeat_stamps") return f.repeated_stamps_sent;
+  if (kind == "stamp_jump") return f.stamp_jumps_sent;
+  if (kind == "scip11_replies") return f.scip11_replies_sent;
+  return 0;
+}
+
+void FaultPlan::move_doors(double t_s) {
+  for (Door& d : doors_) {
+    auto ramp = [&](double from_s) {
+      return d.opening_s > 0 ? std::clamp((t_s - from_s) / d.opening_s, 0.0, 1.0) : (t_s >= from_s ? 1.0 : 0.0);
+    };
+    const double f = t_s >= d.close_from_s ? 1.0 - ramp(d.close_from_s) : ramp(d.open_from_s);
+    if (f == d.fraction) continue;
+    if (t_s >= d.next_update_s || f == 0.0 || f == 1.0) place_door(d, f, t_s);
+  }
+}
+
+void FaultPlan::place_door(Door& d, double fraction, double t_s) {
+  Eigen::Vector2d a = d.closed_a_m, b = d.closed_b_m;
+  if (d.swing) {
+    const Eigen::Rotation2Dd turn(fraction * d.amount);
+    if (d.hinge_at_b) a = b + turn * (d.closed_a_m - b);
+    else b = a + turn * (d.closed_b_m - a);
+  } else {
+    const Eigen::Vector2d along = (d.closed_b_m - d.closed_a_m).normalized() * (fraction * d.amount);
+    a += along;
+    b += along;
+  }
+  targets_.world->move_wall(d.wall, a, b);
+  if (targets_.caster) targets_.caster->sync(*targets_.world);
+  if (targets_.physics) targets_.physics->sync_world(*targets_.world);
+  d.fraction = fraction;
+  d.next_update_s = t_s + kDoorUpdatePeriodS;
+  if (fraction == 0.0 || fraction == 1.0)
+    emit(t_s, fraction == 1.0 ? "door_open" : "door_closed", records_[d.record],
+         {{"wall", targets_.world->walls[d.wall].id}, {"from_m", {a.x(), a.y()}}, {"to_m", {b.x(), b.y()}}});
 }
 
 void FaultPlan::watch(FaultRecord& r, double t_s) {
@@ -304,6 +416,39 @@ void FaultPlan::start(FaultRecord& r, double t_s) {
     ++r.injected;
     return;
   }
+  if (k == "stuck_ranges" || k == "repeat_stamps" || k == "stamp_jump") {
+    // Counted by the twin as the scans go out; an earlier entry of the kind stops counting.
+    for (auto& o : records_)
+      if (&o != &r && o.counting && o.entry.kind == k) o.counting = false;
+    r.counting = true;
+    r.device_count_before = device_count(k);
+  }
+  if (k == "reboot") r.scip11_before = device_count("scip11_replies");
+  if (e.target == "world") {
+    if (k == "gust") {
+      physics::Gust g;
+      g.start_s = t_s;
+      g.duration_s = r.end_s - t_s;
+      g.wind_mps = {num("wind_x_mps", 0), num("wind_y_mps", 0)};
+      g.accel_mps2 = {num("accel_x_mps2", 0), num("accel_y_mps2", 0), 0.0};
+      targets_.physics->add_gust(g);
+    } else if (k == "door") {
+      Door d;
+      d.record = static_cast<std::size_t>(&r - records_.data());
+      d.wall = door_wall(e, *targets_.world);
+      d.closed_a_m = targets_.world->walls[d.wall].a_m;
+      d.closed_b_m = targets_.world->walls[d.wall].b_m;
+      d.swing = e.params.count("swing_deg") != 0;
+      d.hinge_at_b = text(e, "hinge", "from") == "to";
+      d.amount = d.swing ? num("swing_deg", 0) * kDegToRad : num("slide_m", 0);
+      d.opening_s = num("opening_s", kDefaultDoorOpeningS);
+      d.open_from_s = t_s;
+      d.next_update_s = t_s;
+      doors_.push_back(d);
+    }
+    ++r.injected;  // one gust; one door movement (a close at the end is a second)
+    return;
+  }
   auto* h = targets_.hokuyo;
   if (e.target == "laser" && h) {
     auto& f = h->faults();
@@ -335,7 +480,7 @@ void FaultPlan::start(FaultRecord& r, double t_s) {
       if (num("scip11", 0) > 0.5) h->set_start_in_scip11(true);
       h->power_off();
     }
-    if (kind_of(e).device == "laser") ++r.injected;
+    if (kind_of(e).device == "laser" && !r.counting) ++r.injected;
     return;
   }
   auto* v = targets_.vehicle;
@@ -353,6 +498,12 @@ void FaultPlan::end(FaultRecord& r, double t_s) {
   const std::string& k = e.kind;
   if (k == "cable_pull") {
     targets_.cable(e.target, true, t_s);
+    return;
+  }
+  if (k == "door") {
+    for (Door& d : doors_)
+      if (d.record == static_cast<std::size_t>(&r - records_.data())) d.close_from_s = t_s;
+    ++r.injected;
     return;
   }
   if (auto* h = targets_.hokuyo; h && e.target == "laser") {
@@ -407,6 +558,12 @@ nlohmann::json FaultPlan::summary() const {
                         {"where", r.entry.source.file + ":" + std::to_string(r.entry.source.line)}};
     if (r.entry.duration_s) j["duration_s"] = *r.entry.duration_s;
     if (!std::isnan(r.ref_s)) j["recovery_from_s"] = r.ref_s;
+    if (r.entry.kind == "reboot" && r.started) {
+      // Replies the twin sent in SCIP 1.1 since this reboot (its power-up mode when scip11: 1).
+      j["scip11_replies"] = device_count("scip11_replies") - r.scip11_before;
+    }
+    for (const Door& d : doors_)
+      if (d.record == static_cast<std::size_t>(&r - records_.data())) j["door_open_fraction"] = d.fraction;
     if (r.watch_recovery || !std::isnan(r.recovered_s)) {
       j["recovered"] = !std::isnan(r.recovered_s);
       if (!std::isnan(r.recovered_s)) j["recover_s"] = r.recovered_s - r.ref_s;

@@ -235,6 +235,9 @@ void Mission::setup() {
     faults::FaultTargets targets;
     targets.hokuyo = hokuyo_.get();
     targets.vehicle = vehicle_.get();
+    targets.world = &scenario_.world;  // a door moves a wall here, then syncs the caster and the physics
+    targets.caster = caster_.get();
+    targets.physics = physics_.get();
     targets.cable = [this](const std::string& wire, bool connected, double t_s) { set_cable(wire, connected, t_s); };
     targets.event = [this](double t_s, const std::string& name, const nlohmann::json& d) { record_->event(t_s, name, d); };
     fault_plan_ = std::make_unique<faults::FaultPlan>(scenario_.faults, scenario_.seed, scenario_.bit_rates, targets);
@@ -711,7 +714,7 @@ int run_mission(const RunOptions& options) {
   scenario::Scenario scenario;
   try {
     scenario = scenario::load_scenario(options.scenario_file);
-    faults::validate_faults(scenario.faults);
+    faults::validate_faults(scenario.faults, &scenario.world);
   } catch (const scenario::ScenarioError& e) {
     std::cerr << "benchrig run: " << e.what() << "\n";
     return cli::kBadInput;

@@ -31,11 +31,13 @@ void HokuyoDevice::process(const Inbound& in, double t) {
       const size_t n = scip::format_scip11_reply(icam::ByteView(r.echo.data(), r.echo.size()), '0',
                                                  scratch_.data(), scratch_.size());
       send({scratch_.data(), n});
+      ++faults_.scip11_replies_sent;
       scip11_ = false;
     } else {
       const size_t n = scip::format_scip11_reply(icam::ByteView(r.echo.data(), r.echo.size()), 'E',
                                                  scratch_.data(), scratch_.size());
       send({scratch_.data(), n});
+      ++faults_.scip11_replies_sent;
     }
     return;
   }

@@ -218,8 +218,11 @@ void HokuyoDevice::scan_complete(int64_t scan) {
     latest_values_.swap(cur_values_);
     latest_intens_.swap(cur_intens_);
   }
+  if (has_latest_ && faults_.stamp_offset_ms != latest_stamp_offset_ms_) ++faults_.stamp_jumps_sent;
+  latest_stamp_offset_ms_ = faults_.stamp_offset_ms;
   if (faults_.repeat_stamp_scans > 0 && has_latest_) {
     --faults_.repeat_stamp_scans;  // keep the previous stamp
+    ++faults_.repeated_stamps_sent;
   } else {
     latest_stamp_ = static_cast<uint32_t>(
         (static_cast<int64_t>(timer_ms(step_time_s(scan, 0))) + faults_.stamp_offset_ms) & 0xFFFFFF);

@@ -92,6 +92,7 @@ class HokuyoDevice final : public SerialDevice {
 
   // Failures to inject (see hokuyo_faults.h).
   HokuyoFaults& faults() { return faults_; }
+  const HokuyoFaults& faults() const { return faults_; }
 
   // Inspection (tests, reports).
   const HokuyoModel& model() const { return model_; }
@@ -162,6 +163,7 @@ class HokuyoDevice final : public SerialDevice {
   double now_s_ = 0.0;
   double last_processed_s_ = 0.0;
   bool scip11_ = false;
+  int32_t latest_stamp_offset_ms_ = 0;  // the stamp_offset_ms of the last completed scan
   bool adjust_mode_ = false;
   bool laser_on_ = false;
   bool laser_by_md_ = false;

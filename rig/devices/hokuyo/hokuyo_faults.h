@@ -38,6 +38,9 @@ struct HokuyoFaults {
   uint64_t forced_statuses_sent = 0;
   uint64_t streams_stopped = 0;
   uint64_t stuck_scans_sent = 0;
+  uint64_t repeated_stamps_sent = 0;  // scans completed with the previous scan's stamp
+  uint64_t stamp_jumps_sent = 0;      // scans whose stamp_offset_ms differs from the scan before
+  uint64_t scip11_replies_sent = 0;   // SCIP 1.1 replies (a power-up in SCIP 1.1, until SCIP2.0)
 };
 
 }  // namespace rig::devices::hokuyo

@@ -1,6 +1,6 @@
 # The fault plan (rig/faults) and the fault scenarios (label `faults`).
 icam_test(rig_faults_test
-  SOURCES wire_faults_test.cpp
+  SOURCES wire_faults_test.cpp world_faults_test.cpp
   LIBS rig_faults
   LABELS faults rig)
 

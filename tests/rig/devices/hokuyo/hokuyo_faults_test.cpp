@@ -72,6 +72,40 @@ TEST(HokuyoFaults, RepeatedStampsReachTheClient) {
   size_t repeats = 0;
   for (size_t i = 1; i < stamps.size(); ++i) repeats += stamps[i] == stamps[i - 1];
   EXPECT_EQ(repeats, 2u);
+  EXPECT_EQ(b.dev.faults().repeated_stamps_sent, 2u);  // what the fault plan reports as injected
+  EXPECT_EQ(b.dev.faults().stamp_jumps_sent, 0u);
+}
+
+TEST(HokuyoFaults, StampJumpShiftsLaterScansAndIsCountedOnce) {
+  Bench b(quiet_options());
+  Client c;
+  ASSERT_TRUE(c.parser.expect(kMd));
+  b.send("MD0000108001000\n");
+  b.run_until(0.1);
+  b.dev.faults().stamp_offset_ms += 5000;
+  b.run_until(0.3);
+  c.feed(b.take());
+  std::vector<int64_t> steps;
+  uint32_t prev = 0;
+  bool first = true;
+  for (const auto& r : c.results) {
+    if (!r.ok || r.reply.kind != scip::ReplyKind::kStreamScan) continue;
+    if (!first) steps.push_back(static_cast<int64_t>(r.reply.scan.stamp_ms) - prev);
+    prev = r.reply.scan.stamp_ms;
+    first = false;
+  }
+  ASSERT_GE(steps.size(), 6u);
+  size_t jumps = 0;
+  for (int64_t d : steps) {
+    if (d > 4000) {
+      ++jumps;
+      EXPECT_NEAR(static_cast<double>(d), 5025.0, 2.0);
+    } else {
+      EXPECT_NEAR(static_cast<double>(d), 25.0, 2.0);  // one 40 Hz scan period
+    }
+  }
+  EXPECT_EQ(jumps, 1u);
+  EXPECT_EQ(b.dev.faults().stamp_jumps_sent, 1u);
 }
 
 TEST(HokuyoFaults, SilenceMidStreamThenRecovery) {

@@ -43,6 +43,7 @@ TEST(HokuyoModes, Urg04lxStartsInScip11AndSwitches) {
   EXPECT_EQ(b.ask("PP\n"), "PP\nE\n\n");
   EXPECT_EQ(b.ask("SCIP2.0\n"), "SCIP2.0\n0\n\n");
   EXPECT_FALSE(b.dev.scip11());
+  EXPECT_EQ(b.dev.faults().scip11_replies_sent, 3u);  // QT, PP and the switch
   EXPECT_EQ(b.ask("QT\n"), "QT\n00P\n\n");
   EXPECT_EQ(b.ask("SCIP2.0\n"), "SCIP2.0\n0Ee\n\n");
   EXPECT_EQ(b.ask("PP\n"), fixture("pp_urg04lx.reply"));
