@@ -571,7 +571,9 @@ int Mission::finish() {
     faults["firmware_fault_counters"] = fw;
     const auto& hc = hokuyo_->faults();
     faults["hokuyo"] = {{"forced_statuses_sent", hc.forced_statuses_sent}, {"streams_stopped", hc.streams_stopped},
-                        {"stuck_scans_sent", hc.stuck_scans_sent}, {"stream_blocks_sent", hokuyo_->stream_blocks_sent()}};
+                        {"stuck_scans_sent", hc.stuck_scans_sent}, {"repeated_stamps_sent", hc.repeated_stamps_sent},
+                        {"stamp_jumps_sent", hc.stamp_jumps_sent}, {"scip11_replies_sent", hc.scip11_replies_sent},
+                        {"stream_blocks_sent", hokuyo_->stream_blocks_sent()}};
     try {
       std::ifstream in(record_->path("report.json"));
       nlohmann::json j = nlohmann::json::parse(in);
