@@ -243,7 +243,7 @@ std::size_t door_wall(const scenario::FaultEntry& e, const world::World& w) {
   try {
     return w.index_of(id);
   } catch (const world::WorldError&) {
-    refuse(e, "params.wall", "the world has no wall with id '" + id + "' (doors name a wall by its id: in the world file)");
+    refuse(e, "params.wall", "the world has no wall with id '" + id + "' (a door names the wall it moves by the wall's id)");
   }
 }
 
