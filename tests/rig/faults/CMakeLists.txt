@@ -61,3 +61,28 @@ icam_fault_mission(faults_room_pilot_take_over TIMEOUT 120)
 #   counted, but the vehicle flies on without scans into the east wall at t = 19 s.
 # - faults_room_yaw_jump_large (80 deg): the heading prediction takes the vehicle's yaw jump
 #   and the heading locks 90 deg off (heading rms 87 deg, mission not complete).
+
+# The pty integration once under AddressSanitizer and UndefinedBehaviorSanitizer: a second
+# build of benchrig and icam-host only (build_sanitized.cmake, in build/sanitized), then
+# room.yaml's lap with both sanitized (run_sanitized.cmake). Not cheap: the sub-build is 165
+# compile steps, 10.7 min of CPU (14.5 min wall on the loaded 2-core dev box, no ccache), 3-5
+# times the rest of the suite, so it is opt-in: configure with -DICAM_SANITIZED_PTY=ON (a
+# nightly job, or CI when its time limit allows). The mission itself takes seconds.
+option(ICAM_SANITIZED_PTY "run one pty mission under ASan/UBSan (a second, sanitized build)" OFF)
+if(ICAM_SANITIZED_PTY)
+  set(san_dir ${CMAKE_BINARY_DIR}/sanitized)
+  set(san_args -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DSAN_DIR=${san_dir}
+               -DCXX=${CMAKE_CXX_COMPILER} -DCC=${CMAKE_C_COMPILER})
+  if(CMAKE_CXX_COMPILER_LAUNCHER)
+    list(APPEND san_args -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER})
+  endif()
+  add_test(NAME faults.sanitized.build
+           COMMAND ${CMAKE_COMMAND} ${san_args} -P ${CMAKE_CURRENT_SOURCE_DIR}/build_sanitized.cmake)
+  set_tests_properties(faults.sanitized.build PROPERTIES LABELS "faults;sanitized"
+                       FIXTURES_SETUP sanitized_pty TIMEOUT 1800)
+  add_test(NAME faults.sanitized.room
+           COMMAND ${CMAKE_COMMAND} -DSAN_DIR=${san_dir} -DSCENARIO=${fault_scenarios}/room.yaml
+                   -DOUT=${CMAKE_BINARY_DIR}/fault_runs/sanitized_room -P ${CMAKE_CURRENT_SOURCE_DIR}/run_sanitized.cmake)
+  set_tests_properties(faults.sanitized.room PROPERTIES LABELS "faults;sanitized;mission"
+                       FIXTURES_REQUIRED sanitized_pty TIMEOUT 600)
+endif()

@@ -8,7 +8,9 @@ foreach(v SOURCE_DIR SAN_DIR)
     message(FATAL_ERROR "build_sanitized.cmake: ${v} is not set")
   endif()
 endforeach()
-set(flags "-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer")
+# -fno-sanitize=vptr: UBSan's dynamic-type check needs the RTTI that protocol/ and target/ are
+# built without (-fno-rtti); the rig's code would not link against their classes.
+set(flags "-fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=undefined -fno-omit-frame-pointer")
 set(args -S ${SOURCE_DIR} -B ${SAN_DIR} -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
          -DICAM_BUILD_TESTS=OFF -DICAM_BUILD_BENCHMARKS=OFF
          "-DCMAKE_CXX_FLAGS=${flags}" "-DCMAKE_C_FLAGS=${flags}"
