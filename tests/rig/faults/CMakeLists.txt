@@ -1,6 +1,6 @@
 # The fault plan (rig/faults) and the fault scenarios (label `faults`).
 icam_test(rig_faults_test
-  SOURCES wire_faults_test.cpp
+  SOURCES wire_faults_test.cpp world_faults_test.cpp
   LIBS rig_faults
   LABELS faults rig)
 
@@ -12,15 +12,23 @@ add_executable(fault_mission fault_mission.cpp)
 set_target_properties(fault_mission PROPERTIES CXX_STANDARD 20 CXX_STANDARD_REQUIRED ON)
 target_link_libraries(fault_mission PRIVATE nlohmann_json::nlohmann_json)
 set(fault_scenarios ${PROJECT_SOURCE_DIR}/fixtures/scenarios)
+# EXPECT: checks of report.json numbers (fault_mission --expect), e.g. what the twin counted
+# or what the firmware's FaultCounters telemetry says it detected.
 function(icam_fault_mission name)
-  cmake_parse_arguments(F "" "RECOVER_MAX_S" "" ${ARGN})
+  cmake_parse_arguments(F "" "RECOVER_MAX_S;TIMEOUT" "EXPECT" ${ARGN})
   set(args --benchrig $<TARGET_FILE:benchrig> --scenario ${fault_scenarios}/${name}.yaml
       --out ${CMAKE_BINARY_DIR}/fault_runs/${name})
   if(F_RECOVER_MAX_S)
     list(APPEND args --recover-max-s ${F_RECOVER_MAX_S})
   endif()
+  foreach(e ${F_EXPECT})
+    list(APPEND args --expect ${e})
+  endforeach()
+  if(NOT F_TIMEOUT)
+    set(F_TIMEOUT 900)
+  endif()
   add_test(NAME faults.${name} COMMAND fault_mission ${args})
-  set_tests_properties(faults.${name} PROPERTIES LABELS "faults;mission" TIMEOUT 900)
+  set_tests_properties(faults.${name} PROPERTIES LABELS "faults;mission" TIMEOUT ${F_TIMEOUT})
 endfunction()
 # faults_exp1_byte_errors (1e-3 on every wire) is flown by hand for now: the vehicle and
 # telemetry wires pass, but with laser byte errors the firmware collides at the first corner
@@ -28,3 +36,53 @@ endfunction()
 icam_fault_mission(faults_exp1_cable_pull RECOVER_MAX_S 2)
 icam_fault_mission(faults_exp1_stream_stop RECOVER_MAX_S 2)
 icam_fault_mission(faults_exp1_mix)
+
+# One fault kind each, on room.yaml's lap (81 s simulated, 1-2 s of wall time each). Every
+# one also checks that each entry injected something (fault_mission).
+set(fw faults.firmware_fault_counters.2)  # the SLAM board's FaultCounters
+icam_fault_mission(faults_room_gust TIMEOUT 120)
+icam_fault_mission(faults_room_door TIMEOUT 120 EXPECT "faults.entries.door.door_open_fraction==1")
+icam_fault_mission(faults_room_stuck_ranges TIMEOUT 120 EXPECT "faults.entries.stuck_ranges.injected==4")
+icam_fault_mission(faults_room_repeat_stamps TIMEOUT 120
+  EXPECT "faults.entries.repeat_stamps.injected==8" "${fw}.laser_timeouts>=1")
+icam_fault_mission(faults_room_stamp_jump TIMEOUT 120 EXPECT "faults.hokuyo.stamp_jumps_sent==2")
+icam_fault_mission(faults_room_reboot_scip11 TIMEOUT 120 RECOVER_MAX_S 2
+  EXPECT "faults.entries.reboot.scip11_replies>=1" "${fw}.laser_timeouts>=1")
+icam_fault_mission(faults_room_baro_stuck TIMEOUT 120)
+icam_fault_mission(faults_room_baro_noise TIMEOUT 120)
+icam_fault_mission(faults_room_yaw_jump TIMEOUT 120)
+icam_fault_mission(faults_room_battery_sag TIMEOUT 120)
+icam_fault_mission(faults_room_pilot_take_over TIMEOUT 120)
+# Shipped but out of CI, because the firmware does not survive them (fly them by hand with
+# `benchrig run fixtures/scenarios/NAME.yaml`; each file's header says what happens):
+# - faults_room_stuck_ranges_long (40 stuck scans, ~8 s): nothing notices frozen ranges; the
+#   vehicle hits the east wall at t = 18.5 s (8 scans already cost the mission).
+# - faults_room_repeat_stamps_long (20 scans, ~4 s): the scans are refused and laser timeouts
+#   counted, but the vehicle flies on without scans into the east wall at t = 19 s.
+# - faults_room_yaw_jump_large (80 deg): the heading prediction takes the vehicle's yaw jump
+#   and the heading locks 90 deg off (heading rms 87 deg, mission not complete).
+
+# The pty integration once under AddressSanitizer and UndefinedBehaviorSanitizer: a second
+# build of benchrig and icam-host only (build_sanitized.cmake, in build/sanitized), then
+# room.yaml's lap with both sanitized (run_sanitized.cmake). Not cheap: the sub-build is 165
+# compile steps, 10.7 min of CPU (14.5 min wall on the loaded 2-core dev box, no ccache), 3-5
+# times the rest of the suite, so it is opt-in: configure with -DICAM_SANITIZED_PTY=ON (a
+# nightly job, or CI when its time limit allows). The mission itself takes seconds.
+option(ICAM_SANITIZED_PTY "run one pty mission under ASan/UBSan (a second, sanitized build)" OFF)
+if(ICAM_SANITIZED_PTY)
+  set(san_dir ${CMAKE_BINARY_DIR}/sanitized)
+  set(san_args -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DSAN_DIR=${san_dir}
+               -DCXX=${CMAKE_CXX_COMPILER} -DCC=${CMAKE_C_COMPILER})
+  if(CMAKE_CXX_COMPILER_LAUNCHER)
+    list(APPEND san_args -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER})
+  endif()
+  add_test(NAME faults.sanitized.build
+           COMMAND ${CMAKE_COMMAND} ${san_args} -P ${CMAKE_CURRENT_SOURCE_DIR}/build_sanitized.cmake)
+  set_tests_properties(faults.sanitized.build PROPERTIES LABELS "faults;sanitized"
+                       FIXTURES_SETUP sanitized_pty TIMEOUT 1800)
+  add_test(NAME faults.sanitized.room
+           COMMAND ${CMAKE_COMMAND} -DSAN_DIR=${san_dir} -DSCENARIO=${fault_scenarios}/room.yaml
+                   -DOUT=${CMAKE_BINARY_DIR}/fault_runs/sanitized_room -P ${CMAKE_CURRENT_SOURCE_DIR}/run_sanitized.cmake)
+  set_tests_properties(faults.sanitized.room PROPERTIES LABELS "faults;sanitized;mission"
+                       FIXTURES_REQUIRED sanitized_pty TIMEOUT 600)
+endif()
