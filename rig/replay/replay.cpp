@@ -65,6 +65,7 @@ struct ParamEntry {
 
 #define ICAM_SLAM_F(f) {"slam." #f, [](icam::slam::SlamParams& p) { return &p.f; }, nullptr, nullptr, false}
 #define ICAM_SLAM_N(f) {"slam." #f, nullptr, nullptr, [](icam::slam::SlamParams& p) { return &p.f; }, false}
+#define ICAM_SLAM_DEG(n, f) {"slam." n, [](icam::slam::SlamParams& p) { return &p.f; }, nullptr, nullptr, true}
 #define ICAM_HEAD_F(f) {"heading." #f, nullptr, [](icam::heading::HeadingParams& p) { return &p.f; }, nullptr, false}
 #define ICAM_HEAD_DEG(n, f) {"heading." n, nullptr, [](icam::heading::HeadingParams& p) { return &p.f; }, nullptr, true}
 const ParamEntry kParams[] = {
@@ -73,7 +74,9 @@ const ParamEntry kParams[] = {
     ICAM_SLAM_F(line_min_length_m), ICAM_SLAM_F(max_speed_mps), ICAM_SLAM_F(match_margin_m),
     ICAM_SLAM_F(unmeasured_growth_mps), ICAM_SLAM_F(max_search_m), ICAM_SLAM_F(match_min_overlap_m),
     ICAM_SLAM_F(mode_window_m), ICAM_SLAM_F(min_support_m), ICAM_SLAM_F(velocity_gain),
-    ICAM_SLAM_F(map_merge_offset_m), ICAM_SLAM_F(map_merge_gap_m),
+    ICAM_SLAM_F(map_merge_offset_m), ICAM_SLAM_F(map_merge_gap_m), ICAM_SLAM_F(max_beam_offset_error_m),
+    ICAM_SLAM_DEG("breakpoint_incidence_deg", breakpoint_incidence_rad), ICAM_SLAM_DEG("min_incidence_deg", min_incidence_rad),
+    ICAM_SLAM_F(end_weight_m),
     ICAM_HEAD_F(fit_radius_m), ICAM_HEAD_F(surface_gap_m), ICAM_HEAD_F(fit_min_linearity),
     ICAM_HEAD_F(min_support), ICAM_HEAD_F(min_quality),
     ICAM_HEAD_DEG("max_yaw_change_deg", max_yaw_change_rad), ICAM_HEAD_DEG("track_window_deg", track_window_rad),
@@ -131,6 +134,13 @@ ReplayOptions real_log_options() {
   o.slam.line_min_points = 10;
   o.slam.map_merge_gap_m = 0.5f;
   o.slam.map_merge_offset_m = 0.15f;
+  // The board's defaults for far walls (25 m of range, the adaptive breakpoint, dropping
+  // lines whose offset the 1 deg beam width blurs) were tuned on the UAV missions; on ACES's
+  // SICK data they cost (measured 2026-12-13): 1.157 -> 1.301 m without odometry, 0.429 ->
+  // 0.689 m with. The real logs keep the 12 m reach and every line.
+  o.slam.max_range_used_m = 12.0f;
+  o.slam.max_beam_offset_error_m = 1.0f;
+  o.slam.min_incidence_rad = 0.0f;
   // A wheeled robot stops and turns on the spot: the constant-velocity prediction carries it
   // on through every stop (ACES with odometry heading: 1.48 m -> 0.43 m with zero motion).
   o.slam.prediction = icam::slam::Prediction::kZeroMotion;

@@ -25,6 +25,14 @@ struct ClusterStats {
   bool full = false;            // more clusters than kMaxClusters: the rest were dropped
 };
 
-ClusterStats cluster_points(const ScanPoints& points, const SlamParams& params, Clusters& out);
+// The largest distance between consecutive points a, b of one cluster: cluster_gap_m, or
+// more for far points of neighbouring beams (breakpoint_incidence_rad; beam_step_rad is
+// the angle between values, Scan::angle_step_rad; 0: cluster_gap_m only).
+float cluster_gap_between_m(const Point2& a, const Point2& b, const SlamParams& params,
+                            float beam_step_rad = 0.0f);
+bool same_cluster(const Point2& a, const Point2& b, const SlamParams& params, float beam_step_rad = 0.0f);
+
+ClusterStats cluster_points(const ScanPoints& points, const SlamParams& params, Clusters& out,
+                           float beam_step_rad = 0.0f);
 
 }  // namespace icam::slam

@@ -50,10 +50,11 @@ StepResult OrthoSlam::step(const Scan& scan, float yaw_rad, uint32_t now_ms, boo
   const bool yaw_ok = isfinite(yaw_rad);
   if (!yaw_ok) yaw_rad = pose_.yaw_rad;
   const PreprocessStats pre = preprocess(yaw_ok ? scan : kEmptyScan, yaw_rad, params_, points_);
-  const ClusterStats cl = cluster_points(points_, params_, clusters_);
+  const ClusterStats cl = cluster_points(points_, params_, clusters_, fabsf(scan.angle_step_rad));
   const SplitMergeStats sm = split_and_merge(points_, clusters_, params_, lines_);
   const float reach_m = static_cast<float>(scan.range_max_mm) * kMetresPerMillimetre;
-  const OrthoFitStats of = orthogonal_fit(points_, lines_, params_, ortho_, reach_m > 0.0f ? reach_m : INFINITY);
+  const OrthoFitStats of = orthogonal_fit(points_, lines_, params_, ortho_, reach_m > 0.0f ? reach_m : INFINITY,
+                                          fabsf(scan.angle_step_rad));
   r.valid_points = pre.valid_points;
   r.dropped_points = yaw_ok ? pre.dropped_points : scan.count;
   r.yaw_rejected = !yaw_ok;

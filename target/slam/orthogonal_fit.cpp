@@ -7,7 +7,8 @@
 namespace icam::slam {
 
 OrthoFitStats orthogonal_fit(const ScanPoints& points, const ScanLines& lines,
-                             const SlamParams& params, OrthoLines& out, float sensor_reach_m) {
+                             const SlamParams& params, OrthoLines& out, float sensor_reach_m,
+                             float beam_step_rad) {
   OrthoFitStats stats;
   out.clear();
   for (uint16_t k = 0; k < lines.size(); ++k) {
@@ -16,6 +17,25 @@ OrthoFitStats orthogonal_fit(const ScanPoints& points, const ScanLines& lines,
     if (n < params.line_min_points || line.length_m() < params.line_min_length_m) {
       ++stats.too_small;
       continue;
+    }
+    // The beam width bounds how well a line's offset is known: a value stands for a beam of
+    // beam_step_rad (with MD's cluster, the smallest range of the group), so each point may
+    // sit anywhere across that width, which moves it across the wall by up to range x width x
+    // cos(incidence). Seen head-on (the end of a corridor 20 m away) that is nothing; seen
+    // obliquely far away (a side wall 10 m ahead) it is decimetres, always to the same side,
+    // and such a line would map the wall where it is not.
+    const float centroid_range_m = sqrtf(line.cx_m * line.cx_m + line.cy_m * line.cy_m);
+    // A line almost along the beams is no wall seen: its points lie at different ranges on
+    // nearly one bearing (a wall seen edge-on, or depth steps past an edge lined up by the
+    // beam width), and where they fall is a matter of which beam of a group hit what.
+    if (centroid_range_m > 0.0f) {
+      const float cos_incidence = fabsf(line.ux * line.cx_m + line.uy * line.cy_m) / centroid_range_m;
+      const float sin_incidence = fabsf(line.ux * line.cy_m - line.uy * line.cx_m) / centroid_range_m;
+      if (centroid_range_m * beam_step_rad * cos_incidence > params.max_beam_offset_error_m ||
+          sin_incidence < sinf(params.min_incidence_rad)) {
+        ++stats.beam_limited;
+        continue;
+      }
     }
     const float tol = orthogonal_tolerance_rad(params, n);
     const float angle = atan2f(line.uy, line.ux);

@@ -35,12 +35,15 @@ struct OrthoFitStats {
   uint16_t kept = 0;
   uint16_t too_small = 0;   // fewer than line_min_points or shorter than line_min_length_m
   uint16_t off_axis = 0;    // outside the angle tolerance
+  uint16_t beam_limited = 0; // offset known worse than max_beam_offset_error_m (far, oblique),
+                             // or seen at less than min_incidence_rad
 };
 
 // sensor_reach_m: the farthest range the sensor reports (Scan::range_max_mm); a line ending
 // near it (or near max_range_used_m) ends where the view stopped, not where the wall does.
+// beam_step_rad: the angle one value stands for (Scan::angle_step_rad; 0: not checked).
 OrthoFitStats orthogonal_fit(const ScanPoints& points, const ScanLines& lines,
                              const SlamParams& params, OrthoLines& out,
-                             float sensor_reach_m = INFINITY);
+                             float sensor_reach_m = INFINITY, float beam_step_rad = 0.0f);
 
 }  // namespace icam::slam

@@ -17,11 +17,14 @@ float as_float(uint32_t v) { return static_cast<float>(v); }
 ParamIssue check(const SlamParams& p) {
   ICAM_RETURN_IF_BAD(check_range(p.max_range_used_m, 1.0f, 30.0f, "slam.max_range_used_m"));
   ICAM_RETURN_IF_BAD(check_range(p.cluster_gap_m, 0.1f, 1.0f, "slam.cluster_gap_m"));
+  ICAM_RETURN_IF_BAD(check_range(p.breakpoint_incidence_rad, 0.0f, deg_to_rad(80.0f), "slam.breakpoint_incidence_rad"));
   ICAM_RETURN_IF_BAD(check_range(as_float(p.cluster_min_points), 1.0f, 20.0f, "slam.cluster_min_points"));
   ICAM_RETURN_IF_BAD(check_range(p.split_threshold_m, 0.01f, 0.2f, "slam.split_threshold_m"));
   ICAM_RETURN_IF_BAD(check_range(p.merge_threshold_m, 0.01f, 0.2f, "slam.merge_threshold_m"));
   ICAM_RETURN_IF_BAD(check_range(as_float(p.split_min_points), 2.0f, 10.0f, "slam.split_min_points"));
   ICAM_RETURN_IF_BAD(check_range(as_float(p.chord_end_points), 1.0f, 5.0f, "slam.chord_end_points"));
+  ICAM_RETURN_IF_BAD(check_range(p.max_beam_offset_error_m, 0.01f, 1.0f, "slam.max_beam_offset_error_m"));
+  ICAM_RETURN_IF_BAD(check_range(p.min_incidence_rad, 0.0f, deg_to_rad(30.0f), "slam.min_incidence_rad"));
   ICAM_RETURN_IF_BAD(check_range(as_float(p.line_min_points), 3.0f, 50.0f, "slam.line_min_points"));
   ICAM_RETURN_IF_BAD(check_range(p.line_min_length_m, 0.05f, 1.0f, "slam.line_min_length_m"));
   for (uint8_t k = 0; k < kToleranceSteps; ++k) {

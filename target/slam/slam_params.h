@@ -32,13 +32,22 @@ enum class Prediction : uint8_t {
 
 struct SlamParams {
   // --- 2. preprocessing ---
-  // Points farther than this are not used [m], 1 .. 30: a 0.5 deg heading error moves a
-  // point 10 m away by 9 cm, which is more than the map's error budget.
-  float max_range_used_m = 12.0f;
+  // Points farther than this are not used [m], 1 .. 30. A 0.5 deg heading error moves a
+  // point 10 m away by 9 cm across the beam, which for a wall seen obliquely is an offset
+  // error beyond the map's budget; such lines are dropped by max_beam_offset_error_m. A wall
+  // faced head-on is measured along the beams, so the far end of a corridor still fixes the
+  // position along it: with 12 m here, exp2's take-off (no wall across the corridor within
+  // 12 m) left x unmeasured and the map 2.7 m off; with 25 m the end wall 22 m away is used.
+  float max_range_used_m = 25.0f;
+
 
   // --- 3. clustering ---
   // q: a new cluster starts where consecutive points are farther apart [m], 0.1 .. 1.
   float cluster_gap_m = 0.30f;
+  // Adaptive breakpoint: consecutive points also stay together while they are no farther
+  // apart than a surface seen at this incidence would put them [rad], 0 .. 30 deg (0: only
+  // cluster_gap_m). 1 deg beams land 0.35 m apart on a wall 20 m away seen head-on.
+  float breakpoint_incidence_rad = deg_to_rad(45.0f);
   // Clusters with fewer points are dropped (isolated echoes, mixed pixels), 1 .. 20.
   uint16_t cluster_min_points = 4;
 
@@ -57,6 +66,12 @@ struct SlamParams {
   uint8_t chord_end_points = 2;
 
   // --- 5. orthogonal fit ---
+  // Lines whose offset the beam width can move by more than this are dropped [m], 0.01 ..
+  // 1: range x beam step x cos(incidence) (orthogonal_fit.h). With 1 deg values a side
+  // wall is kept up to about 6 m ahead, a wall faced head-on at any range.
+  float max_beam_offset_error_m = 0.10f;
+  // Lines seen at a smaller incidence (almost along the beams) are dropped [rad], 0 .. 30 deg.
+  float min_incidence_rad = deg_to_rad(5.0f);
   // Lines with fewer points are dropped before the fit (the table's minimum), 3 .. 50.
   uint16_t line_min_points = 6;
   // Lines shorter than this are dropped [m], 0.05 .. 1.

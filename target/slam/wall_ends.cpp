@@ -3,6 +3,7 @@
 #include <math.h>
 
 #include "target/slam/angles.h"
+#include "target/slam/clustering.h"
 
 namespace icam::slam {
 namespace {
@@ -36,9 +37,7 @@ bool is_wall_end(const ScanPoints& points, const ScanLines& lines, uint16_t k, b
     if (sqrtf(sx * sx + sy * sy) > params.end_max_spacing_m) return false;
   }
 
-  const float dx = pn.x_m - pe.x_m;
-  const float dy = pn.y_m - pe.y_m;
-  if (sqrtf(dx * dx + dy * dy) <= params.cluster_gap_m) {
+  if (same_cluster(pe, pn, params)) {
     // Same cluster: a corner when the neighbouring line shares this point (split-and-merge
     // gives the split point to both pieces) and turns away.
     const int32_t kn = at_first ? static_cast<int32_t>(k) - 1 : static_cast<int32_t>(k) + 1;

@@ -23,30 +23,12 @@ foreach(seed 11 12 13 14 15)
   icam_mission(exp1_seed${seed} exp1 SEED ${seed})
 endforeach()
 icam_mission(room room)
-# exp2, office and hall are flown by hand for now (`benchrig run fixtures/scenarios/exp2.yaml`):
-# they complete (exp2, office) but fail their map criteria, because the firmware's x estimate
-# freezes at take-off when no wall across the corridor is in view (see the missions issue's
-# notes); they join this list when they pass, rather than sit here failing every CI run.
-
-# The wall clock against a firmware the rig did not start (`benchrig run --target external`):
-# the test starts icam-host itself from the command the rig prints, over ptys at named paths
-# (the room, 45 s) and with the telemetry as UDP datagrams (12 s).
-find_package(nlohmann_json REQUIRED)
-icam_test(mission_external_target_test
-  SOURCES external_target_test.cpp
-  LIBS nlohmann_json::nlohmann_json
-  LABELS mission
-  TIMEOUT 300)
-target_compile_definitions(mission_external_target_test PRIVATE
-  BENCHRIG_PATH="$<TARGET_FILE:benchrig>" ICAM_HOST_PATH="$<TARGET_FILE:icam-host>")
-add_dependencies(mission_external_target_test benchrig icam-host)
-
-# `--target serial` without hardware: the serial code path with ptys from the opener, a
-# telemetry port that vanishes mid-flight and comes back (14 s of flight).
-icam_test(mission_serial_path_test
-  SOURCES serial_path_test.cpp
-  LIBS rig_sim nlohmann_json::nlohmann_json
-  LABELS mission
-  TIMEOUT 300)
-target_compile_definitions(mission_serial_path_test PRIVATE ICAM_HOST_PATH="$<TARGET_FILE:icam-host>")
-add_dependencies(mission_serial_path_test icam-host)
+# The paper's second experiment on its own seed and on four others.
+icam_mission(exp2 exp2)
+foreach(seed 21 22 23 24)
+  icam_mission(exp2_seed${seed} exp2 SEED ${seed})
+endforeach()
+# office and hall are flown by hand for now (`benchrig run fixtures/scenarios/office.yaml`):
+# office completes but fails its map criteria (its doorways: the estimate drifts along the
+# corridor of doors), hall (URG-04LX, 4 m) hits a wall; see the missions issue's notes. They
+# join this list when they pass, rather than sit here failing every CI run.

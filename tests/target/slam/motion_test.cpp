@@ -179,11 +179,12 @@ void corridor_run(Prediction prediction) {
   }
   EXPECT_EQ(steps_x_unconstrained, 50);
   // The map holds just the two walls, despite x not being measured, within the first
-  // scan's extent (the prediction never moved: no velocity was ever measured along x).
+  // scan's extent (the sensor's 10 m reach: the prediction never moved, no velocity was ever
+  // measured along x, so nothing stretched them past what the first scan saw).
   ASSERT_EQ(slam.map().size(), 2);
   for (const MapLine& l : slam.map()) {
-    EXPECT_LT(l.to_m, 7.0f);
-    EXPECT_GT(l.from_m, -7.0f);
+    EXPECT_LT(l.to_m, 10.0f);
+    EXPECT_GT(l.from_m, -10.0f);
   }
 }
 

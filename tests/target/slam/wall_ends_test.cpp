@@ -183,6 +183,9 @@ double fly_corridor(const SlamParams& p, double start_x, double speed_mps, int s
 TEST(SlamWallEnds, TheOpeningsEdgesMeasureThePositionAlongTheCorridor) {
   SlamParams p;
   p.end_weight_m = 0.6f;  // off by default (slam_params.h says why)
+  // Points up to 12 m only: the corridor's far end wall (22 m, faced head-on) would measure
+  // x all along, and this is about the stretches where nothing across is in view.
+  p.max_range_used_m = 12.0f;
   bool measured = false;
   // 10 m along the corridor, past the branch: with wall ends the error stays small.
   const double err = fly_corridor(p, 0.0, 0.3, 170, &measured);
