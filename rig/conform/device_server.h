@@ -1,26 +1,53 @@
-// Serves a rig twin (a SerialDevice: the Hokuyo, the AR100B) on a PtyLink in wall-clock
-// time, on its own thread, for any client to connect to, disconnect and reconnect: what
+// Serves a rig twin (a SerialDevice: the Hokuyo, the AR100B) on a link in wall-clock time,
+// on its own thread, for any client to connect to, disconnect and reconnect: what
 // `benchrig hokuyo` runs and what the conform tests check against. Simulated time is the
-// wall-clock time since start(). Bytes go to the client as soon as the device emits them
-// (the device itself models how long its UART is busy).
+// wall-clock time since start(). Bytes go to the client as soon as the device emits them,
+// paced at the line's rate (the device itself models how long its UART is busy).
+//
+// The line's rate, two ways (transport::ByteLink::rig_sets_bit_rate):
+// - a pty: the client sets it on its side; the server reads it from the pty's termios and
+//   tells the device, which garbles bytes both ways while its own rate differs;
+// - a serial port: the port is the device's own UART. When the device changes its rate
+//   (SCIP SS, RS: after its reply has left at the old one), the server sends what is still
+//   queued, lets the port drain and sets the port's rate to the device's; a client at
+//   another rate gets garbage from the hardware, not from the device.
+//
+// Nobody listening: on a pty whose clients all closed it, what the device sends is lost (a
+// UART with nobody at the other end), so a client that comes back is not fed a backlog.
+// Bytes a link refuses (a client that stopped reading) are lost too, as in an overrun.
 #pragma once
 #include <atomic>
 #include <chrono>
+#include <cstdint>
 #include <functional>
 #include <mutex>
 #include <span>
 #include <thread>
 
 #include "rig/devices/serial_device.h"
+#include "rig/transport/byte_link.h"
 #include "rig/transport/pty_link.h"
 
 namespace rig::conform {
 
+// What happened on the line since start(), for reports and tests.
+struct DeviceServerStats {
+  uint64_t bytes_to_client = 0;
+  uint64_t bytes_from_client = 0;
+  uint64_t bytes_lost_no_client = 0;  // sent while no client had the pty open
+  uint64_t bytes_lost_refused = 0;    // the link's buffer was full
+  uint64_t rate_changes = 0;          // the line's rate changed (either way of setting it)
+  uint64_t client_opens = 0;          // the line went from no client to one (any link but a pty: once)
+};
+
 class DeviceServer {
  public:
   // `before_advance(t_s)` runs on the server thread before each advance (e.g. set the
-  // AR100B's sensors); may be empty.
+  // AR100B's sensors, keep a reopening port alive); may be empty.
   DeviceServer(devices::SerialDevice& device, transport::PtyLink& link,
+               std::function<void(double)> before_advance = {});
+  // Any other link: a serial port (possibly behind a transport::ReopeningLink), UDP.
+  DeviceServer(devices::SerialDevice& device, transport::ByteLink& link,
                std::function<void(double)> before_advance = {});
   ~DeviceServer();
   void start();
@@ -32,6 +59,15 @@ class DeviceServer {
     f(device_);
   }
   bool failed() const { return failed_; }
+  // Why the server stopped on its own (the link's error), empty while it has not.
+  std::string failure() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return failure_;
+  }
+  DeviceServerStats stats() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return stats_;
+  }
   // Called on the server thread with every byte the client sent (before the device sees
   // it) and its time; set before start().
   void set_receive_tap(std::function<void(std::span<const uint8_t>, double)> tap) {
@@ -44,15 +80,24 @@ class DeviceServer {
 
  private:
   void loop();
+  // The link's rate to the device, and (serial port) the device's rate to the link.
+  void sync_bit_rate(std::vector<uint8_t>& pending);
+  void flush_blocking(std::vector<uint8_t>& pending);
+
   devices::SerialDevice& device_;
-  transport::PtyLink& link_;
+  transport::ByteLink& link_;
+  transport::PtyLink* pty_ = nullptr;  // set when the link is a pty (client counting)
   std::function<void(double)> before_advance_;
   std::function<void(std::span<const uint8_t>, double)> tap_;
   std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
-  std::mutex mutex_;
+  mutable std::mutex mutex_;
   std::thread thread_;
   std::atomic<bool> running_{false};
   std::atomic<bool> failed_{false};
+  std::string failure_;
+  DeviceServerStats stats_;
+  uint32_t rate_ = 0;  // the line's rate the device was last told
+  bool had_client_ = false;
 };
 
 }  // namespace rig::conform

@@ -358,6 +358,15 @@ Scenario parse_scenario(std::string_view yaml, const std::string& file_name,
   return sc;
 }
 
+WorldFile load_world_file(const std::filesystem::path& file) {
+  WorldFile w;
+  w.source.file = file.string();
+  const std::string text = read_file(file);
+  const YAML::Node root = parse_yaml(text, w.source.file);
+  read_world(Field(root, &w.source.file, ""), w.world, w.source);
+  return w;
+}
+
 Scenario load_scenario(const std::filesystem::path& file) {
   const std::string text = read_file(file);
   return parse_scenario(text, file.string(), file.parent_path());

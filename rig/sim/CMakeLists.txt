@@ -10,5 +10,5 @@ icam_rig_library(rig_sim
   latency_summary.cpp
   mission.cpp)
 target_link_libraries(rig_sim PUBLIC
-  rig_faults rig_transport rig_devices_hokuyo rig_devices_ar100b rig_devices_ground_station rig_physics
+  rig_faults rig_transport rig_devices_hokuyo rig_devices_hokuyo_world rig_devices_ar100b rig_devices_ground_station rig_physics
   rig_world rig_scenario rig_report icam_protocol_lockstep nlohmann_json::nlohmann_json)

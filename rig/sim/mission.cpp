@@ -20,6 +20,7 @@
 #include "rig/devices/ar100b/ar100b_device.h"
 #include "rig/devices/ground_station/ground_station.h"
 #include "rig/devices/hokuyo/hokuyo_device.h"
+#include "rig/devices/hokuyo/world_range_source.h"
 #include "rig/faults/fault_plan.h"
 #include "rig/physics/ar100b_sim.h"
 #include "rig/report/board_frame.h"
@@ -65,16 +66,6 @@ std::filesystem::path default_icam_host() {
   if (ec) return "icam-host";
   // The build tree: build/rig/cli/benchrig and build/target/ports/host/icam-host.
   return self.parent_path().parent_path().parent_path() / "target" / "ports" / "host" / "icam-host";
-}
-
-devices::hokuyo::Surface surface_of(world::Material m) {
-  switch (m) {
-    case world::Material::plain: return devices::hokuyo::Surface::kPlain;
-    case world::Material::dark: return devices::hokuyo::Surface::kDark;
-    case world::Material::glass: return devices::hokuyo::Surface::kGlass;
-    case world::Material::reflector: return devices::hokuyo::Surface::kReflector;
-  }
-  return devices::hokuyo::Surface::kPlain;
 }
 
 report::FloorPlan floor_plan(const world::World& w) {
@@ -287,16 +278,13 @@ void Mission::setup() {
   hokuyo.seed = scenario_.seed * 7919u + 1u;
   const double max_range_m = scenario_.laser == scenario::LaserModel::kUtm30lx ? 30.0 : 5.6;
   hokuyo_ = std::make_unique<devices::hokuyo::HokuyoDevice>(
-      hokuyo, [this, max_range_m](double t_s, double angle_rad) {
-        const TruePose p = history_.at(t_s);
-        const world::RayHit hit = caster_->cast({p.x_m, p.y_m}, p.z_m, p.yaw_rad + angle_rad, max_range_m);
-        devices::hokuyo::RangeSample s;
-        s.hit = hit.hit;
-        s.range_m = hit.range_m;
-        s.surface = surface_of(hit.material);
-        s.incidence_rad = hit.incidence_rad;
-        return s;
-      });
+      hokuyo, devices::hokuyo::world_range_source(
+                  *caster_,
+                  [this](double t_s) {
+                    const TruePose p = history_.at(t_s);
+                    return devices::hokuyo::SensorPose{p.x_m, p.y_m, p.z_m, p.yaw_rad};
+                  },
+                  max_range_m));
   devices::ar100b::Ar100bOptions vehicle;
   vehicle.seed = scenario_.seed * 104729u + 3u;
   vehicle.bit_rate = scenario_.bit_rates.vehicle;

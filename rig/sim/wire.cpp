@@ -1,5 +1,6 @@
 #include "rig/sim/wire.h"
 
+#include <algorithm>
 #include <array>
 #include <exception>
 
@@ -26,8 +27,28 @@ void Wire::advance_device(double t_s) {
   device_.advance(t_s, scratch_);
   // The hook sees every step, also without bytes: a delay fault releases what it holds.
   if (fault_hook_) fault_hook_->to_board(scratch_, t_s);
-  if (to_board_.bit_rate() != device_.bit_rate()) to_board_.set_bit_rate(device_.bit_rate());
+  if (to_board_.bit_rate() != device_.bit_rate()) {
+    if (link_.rig_sets_bit_rate()) follow_device_bit_rate(t_s);
+    to_board_.set_bit_rate(device_.bit_rate());
+  }
   if (!scratch_.empty()) to_board_.enqueue(scratch_, t_s);
+}
+
+void Wire::follow_device_bit_rate(double t_s) {
+  // A serial port is the twin's own UART (on a pty the board's termios is the line's rate,
+  // refresh_board_bit_rate): the twin has switched, its reply having left at the old rate
+  // by its clock, so what is still queued at the old rate goes to the port first, the port
+  // drains and takes the new rate, and the twin hears the board at it.
+  deliver_to_board(std::max(t_s, to_board_.idle_at_s()));
+  if (link_broken_) return;
+  try {
+    link_.set_bit_rate(device_.bit_rate());
+  } catch (const std::exception& e) {
+    link_broken_ = true;
+    link_error_ = e.what();
+    return;
+  }
+  refresh_board_bit_rate();
 }
 
 bool Wire::deliver_to_board(double t_s) {

@@ -44,7 +44,8 @@ class Wire {
   // itself is closed and reopened by whoever pulls the cable (PtyLink::close/reopen).
   void set_connected(bool connected);
   bool connected() const { return connected_; }
-  // Re-reads the board side's bit rate (termios of the pty) and tells the device if it changed.
+  // Re-reads the board side's bit rate (termios of the pty, the serial port's setting) and
+  // tells the device if it changed.
   void refresh_board_bit_rate();
 
   const WireStats& stats() const { return stats_; }
@@ -55,6 +56,9 @@ class Wire {
   const std::string& link_error() const { return link_error_; }
 
  private:
+  // A link whose rate the rig sets (a serial port) takes the device's new rate.
+  void follow_device_bit_rate(double t_s);
+
   std::string name_;
   transport::ByteLink& link_;
   devices::SerialDevice& device_;

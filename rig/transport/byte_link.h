@@ -7,6 +7,8 @@
 #include <span>
 #include <string>
 
+#include "rig/transport/transport_error.h"
+
 namespace rig::transport {
 
 class ByteLink {
@@ -32,6 +34,21 @@ class ByteLink {
 
   // A file descriptor to poll for readability, or -1 when the link is closed.
   virtual int fd() const = 0;
+
+  // Who sets the line's rate. A pty has none of its own: its client sets it on its side and
+  // bit_rate() reads it, and a twin whose rate differs garbles the bytes itself. UDP has none
+  // either. A serial port is the rig's own UART: the twin's rate is the port's, so when the
+  // twin changes it (SCIP SS, RS) the rig sets the port's, and a client at another rate gets
+  // garbage from the hardware.
+  virtual bool rig_sets_bit_rate() const { return false; }
+
+  // Where rig_sets_bit_rate(): lets the bytes already written leave at the old rate, then
+  // switches (so a reply still goes at the rate it was asked at). Throws TransportError:
+  // kBadSetting where the rig does not set the rate or the driver refuses this one.
+  virtual void set_bit_rate(uint32_t /*bits_per_s*/) {
+    throw TransportError(ErrorKind::kBadSetting,
+                         name() + ": the bit rate of this line is set by its other end");
+  }
 };
 
 }  // namespace rig::transport

@@ -1,6 +1,7 @@
 #include "rig/transport/pty_link.h"
 
 #include <fcntl.h>
+#include <sys/inotify.h>
 #include <stdlib.h>
 #include <termios.h>
 #include <unistd.h>
@@ -75,9 +76,19 @@ void PtyLink::open_pair() {
     if (::tcsetattr(slave_fd_, TCSANOW, &t) != 0) {
       throw TransportError(ErrorKind::kIo, "tcsetattr " + slave_path_ + ": " + errno_text());
     }
-    set_bit_rate(slave_fd_, initial_bit_rate_);
+    transport::set_bit_rate(slave_fd_, initial_bit_rate_);
+    // Watched after the rig's own open, so only clients' opens and closes are counted.
+    clients_open_ = 0;
+    notify_fd_ = ::inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
+    if (notify_fd_ >= 0 &&
+        ::inotify_add_watch(notify_fd_, slave_path_.c_str(), IN_OPEN | IN_CLOSE) < 0) {
+      ::close(notify_fd_);
+      notify_fd_ = -1;
+    }
     place_symlink(link_path_, slave_path_);
   } catch (...) {
+    if (notify_fd_ >= 0) ::close(notify_fd_);
+    notify_fd_ = -1;
     if (slave_fd_ >= 0) ::close(slave_fd_);
     ::close(master_fd_);
     slave_fd_ = master_fd_ = -1;
@@ -94,10 +105,34 @@ void PtyLink::close() {
       std::filesystem::read_symlink(link_path_, ec) == slave_path_) {
     std::filesystem::remove(link_path_, ec);
   }
+  if (notify_fd_ >= 0) ::close(notify_fd_);
+  notify_fd_ = -1;
   ::close(slave_fd_);
   ::close(master_fd_);
   slave_fd_ = master_fd_ = -1;
   slave_path_.clear();
+}
+
+std::optional<int> PtyLink::client_count() {
+  if (notify_fd_ < 0) return std::nullopt;
+  alignas(inotify_event) char buffer[4096];
+  for (;;) {
+    const ssize_t n = ::read(notify_fd_, buffer, sizeof buffer);
+    if (n <= 0) break;  // EAGAIN: nothing new
+    for (ssize_t at = 0; at < n;) {
+      const auto* e = reinterpret_cast<const inotify_event*>(buffer + at);
+      if (e->mask & IN_Q_OVERFLOW) {
+        // Notices were lost: the count means nothing from here on.
+        ::close(notify_fd_);
+        notify_fd_ = -1;
+        return std::nullopt;
+      }
+      if (e->mask & IN_OPEN) ++clients_open_;
+      if (e->mask & IN_CLOSE) --clients_open_;
+      at += static_cast<ssize_t>(sizeof(inotify_event) + e->len);
+    }
+  }
+  return clients_open_ < 0 ? 0 : clients_open_;
 }
 
 void PtyLink::reopen() {

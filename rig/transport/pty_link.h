@@ -7,6 +7,7 @@
 #pragma once
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "rig/transport/byte_link.h"
@@ -36,6 +37,12 @@ class PtyLink : public ByteLink {
   // nobody listening loses them, so a device calls this when it wants that behaviour.
   void discard_unread_output();
 
+  // How many clients have the slave open now (the rig's own hold not counted), from the
+  // kernel's open and close notices on the slave (inotify); nullopt where they cannot be had
+  // (no inotify, or its queue overflowed). Lets a device lose what it sends while nobody
+  // listens, as a UART does, instead of leaving it queued for the next client.
+  std::optional<int> client_count();
+
   // The cable pull: closes both sides and removes the symlink. A client holding the slave
   // sees a hang-up. reopen() makes a new pair behind the same symlink path.
   void close();
@@ -55,6 +62,8 @@ class PtyLink : public ByteLink {
   int master_fd_ = -1;
   int slave_fd_ = -1;
   std::string slave_path_;
+  int notify_fd_ = -1;     // inotify on the slave, -1: client counting unavailable
+  int clients_open_ = 0;   // opens minus closes seen since the pair was made
 };
 
 }  // namespace rig::transport

@@ -10,9 +10,36 @@ ReopeningLink::ReopeningLink(std::string name, Opener opener, const ReopenOption
     : name_(std::move(name)), opener_(std::move(opener)), options_(options) {
   inner_ = opener_();
   last_bit_rate_ = inner_->bit_rate();
+  rig_sets_rate_ = inner_->rig_sets_bit_rate();
 }
 
 uint32_t ReopeningLink::bit_rate() const { return inner_ ? inner_->bit_rate() : last_bit_rate_; }
+
+bool ReopeningLink::rig_sets_bit_rate() const {
+  return inner_ ? inner_->rig_sets_bit_rate() : rig_sets_rate_;
+}
+
+void ReopeningLink::set_bit_rate(uint32_t bits_per_s) {
+  if (!rig_sets_bit_rate()) {
+    throw TransportError(ErrorKind::kBadSetting,
+                         name_ + ": the bit rate of this line is set by its other end");
+  }
+  wanted_bit_rate_ = bits_per_s;
+  if (!inner_) {
+    last_bit_rate_ = bits_per_s;  // applied when the port comes back
+    return;
+  }
+  try {
+    inner_->set_bit_rate(bits_per_s);
+    last_bit_rate_ = bits_per_s;
+  } catch (const TransportError& e) {
+    // A refused rate is the caller's (a setting the driver never takes): say so. Anything
+    // else is the port failing: it vanished, and the rate is set again when it is back.
+    if (e.kind() == ErrorKind::kBadSetting) throw;
+    vanish(e.what());
+    last_bit_rate_ = bits_per_s;
+  }
+}
 
 void ReopeningLink::vanish(const std::string& why) {
   if (!inner_) return;
@@ -78,6 +105,17 @@ void ReopeningLink::maintain(double now_s) {
   } catch (const TransportError& e) {
     last_error_ = e.what();
     return;
+  }
+  rig_sets_rate_ = inner_->rig_sets_bit_rate();
+  if (rig_sets_rate_ && wanted_bit_rate_ != 0) {
+    // The opener opens at the rate first named; the twin behind it may have moved on.
+    try {
+      inner_->set_bit_rate(wanted_bit_rate_);
+    } catch (const TransportError& e) {
+      inner_.reset();
+      last_error_ = e.what();
+      return;
+    }
   }
   ++reopened_;
   try {

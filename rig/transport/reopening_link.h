@@ -43,6 +43,10 @@ class ReopeningLink : public ByteLink {
   std::size_t write(std::span<const uint8_t> bytes) override;
   uint32_t bit_rate() const override;
   int fd() const override { return inner_ ? inner_->fd() : -1; }
+  // As the inner link (a serial port: yes). A rate set while the port is gone, or before it
+  // vanished, is set again on the port that comes back: the twin kept its rate meanwhile.
+  bool rig_sets_bit_rate() const override;
+  void set_bit_rate(uint32_t bits_per_s) override;
 
   // Checks the port (a hang-up on its fd) and, when it is gone and the retry period has
   // passed since the last attempt, tries to open it again. now_s: any monotonic clock.
@@ -65,6 +69,8 @@ class ReopeningLink : public ByteLink {
   Listener listener_;
   std::unique_ptr<ByteLink> inner_;
   uint32_t last_bit_rate_ = 0;
+  bool rig_sets_rate_ = false;       // what the inner link said when last open
+  uint32_t wanted_bit_rate_ = 0;     // set_bit_rate's, 0: none asked (the opener's rate)
   double last_attempt_s_ = 0.0;
   bool attempt_clock_started_ = false;
   uint64_t vanished_ = 0, reopened_ = 0, bytes_lost_ = 0, attempts_ = 0;

@@ -136,6 +136,10 @@ std::size_t SerialPortLink::write(std::span<const uint8_t> bytes) {
 }
 
 void SerialPortLink::set_bit_rate(uint32_t bits_per_s) {
+  if (bits_per_s == options_.bit_rate) return;
+  // A UART's rate register applies to the byte being shifted out: without the drain, the
+  // tail of the reply that announced the change (SCIP SS's 00) would go at the new rate.
+  check(sp_drain(port_), name_, "drain before changing the bit rate", ErrorKind::kIo);
   check(sp_set_baudrate(port_, static_cast<int>(bits_per_s)), name_, "set bit rate",
         ErrorKind::kBadSetting);
   options_.bit_rate = bits_per_s;

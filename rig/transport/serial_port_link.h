@@ -37,8 +37,11 @@ class SerialPortLink : public ByteLink {
   uint32_t bit_rate() const override { return options_.bit_rate; }
   int fd() const override { return fd_; }
 
-  // Changes the rate while open (after SCIP's SS, for example).
-  void set_bit_rate(uint32_t bits_per_s);
+  // The port is the rig's UART: its rate changes with the twin's (after SCIP's SS, for
+  // example). set_bit_rate waits (sp_drain) until what was written has been sent at the old
+  // rate, then switches.
+  bool rig_sets_bit_rate() const override { return true; }
+  void set_bit_rate(uint32_t bits_per_s) override;
 
  private:
   std::string name_;

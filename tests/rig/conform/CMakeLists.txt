@@ -8,6 +8,7 @@ icam_test(conform_tests
     quadlink_suite_test.cpp
     transcript_replay_test.cpp
     cli_test.cpp
+    device_server_test.cpp
   LIBS rig_conform rig_sim EXPAT::EXPAT
   LABELS rig conform
   TIMEOUT 300)

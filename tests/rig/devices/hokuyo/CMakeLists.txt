@@ -8,3 +8,9 @@ icam_test(hokuyo_device_tests
     hokuyo_connect_test.cpp
   LIBS rig_devices_hokuyo
   LABELS rig)
+
+# The rig's world as the twin's RangeSource (rig_devices_hokuyo_world).
+icam_test(hokuyo_world_source_test
+  SOURCES world_range_source_test.cpp
+  LIBS rig_devices_hokuyo_world
+  LABELS rig)
