@@ -14,3 +14,11 @@ icam_test(cli_kill_test
   TIMEOUT 300)
 target_compile_definitions(cli_kill_test PRIVATE BENCHRIG_PATH="$<TARGET_FILE:benchrig>")
 add_dependencies(cli_kill_test benchrig icam-host)
+
+# `benchrig hokuyo --world` as a process, a SCIP client over its pty; its usage errors.
+icam_test(cli_hokuyo_test
+  SOURCES hokuyo_cli_test.cpp
+  LIBS rig_conform rig_sim
+  LABELS rig cli)
+target_compile_definitions(cli_hokuyo_test PRIVATE BENCHRIG_PATH="$<TARGET_FILE:benchrig>")
+add_dependencies(cli_hokuyo_test benchrig)
