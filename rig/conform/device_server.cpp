@@ -99,8 +99,10 @@ void DeviceServer::loop() {
       }
       out.clear();
       device_.advance(t, out);
-      sync_bit_rate(pending);
+      // Before the rate is followed: the reply that made the device switch may be in `out`
+      // (at 115200 it takes less than one pass of this loop) and must go at the old rate.
       pending.insert(pending.end(), out.begin(), out.end());
+      sync_bit_rate(pending);
       // Nobody has the pty open: what the device sends is lost, and what the last client
       // left unread goes too (the rig holds the slave open, so it would wait there).
       const std::optional<int> clients = pty_ ? pty_->client_count() : std::nullopt;

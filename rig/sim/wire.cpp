@@ -28,7 +28,13 @@ void Wire::advance_device(double t_s) {
   // The hook sees every step, also without bytes: a delay fault releases what it holds.
   if (fault_hook_) fault_hook_->to_board(scratch_, t_s);
   if (to_board_.bit_rate() != device_.bit_rate()) {
-    if (link_.rig_sets_bit_rate()) follow_device_bit_rate(t_s);
+    if (link_.rig_sets_bit_rate()) {
+      // The reply that made the twin switch is most likely among this step's bytes (a reply
+      // at 115200 takes less than a step): they go at the old rate, before the port switches.
+      if (!scratch_.empty()) to_board_.enqueue(scratch_, t_s);
+      scratch_.clear();
+      follow_device_bit_rate(t_s);
+    }
     to_board_.set_bit_rate(device_.bit_rate());
   }
   if (!scratch_.empty()) to_board_.enqueue(scratch_, t_s);

@@ -80,8 +80,9 @@ void HokuyoDevice::process(const Inbound& in, double t) {
       timer_origin_s_ = t;
       timer_start_ms_ = 0;
       send_status(r.echo, scip::status::kOk);
+      // echo + LF + "00P" LF + LF, as SS: the rate goes back once all of it has left.
       if (!model_.usb && device_rate_ != model_.default_bit_rate)
-        pending_rate_ = {model_.default_bit_rate, t + static_cast<double>(r.echo.size() + 5) * 10.0 / device_rate_};
+        pending_rate_ = {model_.default_bit_rate, t + static_cast<double>(r.echo.size() + 6) * 10.0 / device_rate_};
       return;
     }
     case CommandKind::kTM:

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "rig/transport/byte_link.h"
+#include "rig/transport/transport_error.h"
 
 namespace rig::transport::testing {
 
@@ -22,6 +23,7 @@ class FakeSerialPort : public ByteLink {
   std::string name() const override { return "fake-serial"; }
   std::size_t read_available(std::span<uint8_t> out) override {
     std::lock_guard<std::mutex> lock(mutex_);
+    if (broken_) throw TransportError(ErrorKind::kIo, "fake-serial: read: the device is gone");
     std::size_t n = 0;
     while (n < out.size() && !from_board_.empty()) {
       out[n++] = from_board_.front();
@@ -31,6 +33,7 @@ class FakeSerialPort : public ByteLink {
   }
   std::size_t write(std::span<const uint8_t> bytes) override {
     std::lock_guard<std::mutex> lock(mutex_);
+    if (broken_) throw TransportError(ErrorKind::kIo, "fake-serial: write: the device is gone");
     if (log_.empty() || log_.back().bit_rate != rate_ || log_.back().rate_change)
       log_.push_back({rate_, false, {}});
     log_.back().bytes.append(bytes.begin(), bytes.end());
@@ -47,6 +50,12 @@ class FakeSerialPort : public ByteLink {
     if (bits_per_s == rate_) return;
     rate_ = bits_per_s;
     log_.push_back({rate_, true, {}});
+  }
+
+  // The adapter is pulled: every read and write fails from now on.
+  void pull() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    broken_ = true;
   }
 
   // The board's UART at board_bit_rate sends these.
@@ -76,6 +85,7 @@ class FakeSerialPort : public ByteLink {
  private:
   mutable std::mutex mutex_;
   uint32_t rate_;
+  bool broken_ = false;
   std::deque<uint8_t> from_board_;
   std::vector<Entry> log_;
 };

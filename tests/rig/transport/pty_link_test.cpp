@@ -119,6 +119,27 @@ TEST(PtyLink, ClientClosesAndReopensWithoutBreakingTheMaster) {
   EXPECT_EQ(again.receive(6), "reply2");
 }
 
+TEST(PtyLink, CountsItsClientsButNotItsOwnHold) {
+  TempDir dir;
+  PtyLink link(dir / "laser");
+  EXPECT_EQ(link.client_count(), 0);
+  {
+    Client a(dir / "laser");
+    EXPECT_EQ(link.client_count(), 1);
+    Client b(link.slave_path());  // by the slave's own name too
+    EXPECT_EQ(link.client_count(), 2);
+    a.close();
+    EXPECT_EQ(link.client_count(), 1);
+  }
+  EXPECT_EQ(link.client_count(), 0);
+  link.reopen();  // a new pair starts from no client
+  EXPECT_EQ(link.client_count(), 0);
+  Client c(dir / "laser");
+  EXPECT_EQ(link.client_count(), 1);
+  EXPECT_FALSE(link.rig_sets_bit_rate());  // its client sets the rate
+  EXPECT_THROW(link.set_bit_rate(57600), TransportError);
+}
+
 TEST(PtyLink, BitRateIsWhatTheClientSet) {
   TempDir dir;
   PtyLink link(dir / "laser", 19200);

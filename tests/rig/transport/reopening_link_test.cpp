@@ -14,6 +14,7 @@
 
 #include "rig/transport/pty_link.h"
 #include "rig/transport/transport_error.h"
+#include "tests/rig/transport/fake_serial_port.h"
 #include "tests/rig/transport/temp_dir.h"
 
 namespace rig::transport {
@@ -148,6 +149,55 @@ TEST_F(ReopeningLinkTest, AClosedDescriptorFoundByMaintainIsAVanish) {
   link.maintain(0.1);
   EXPECT_EQ(vanished, 1);
   EXPECT_FALSE(link.is_up());
+}
+
+
+// A serial port is the twin's UART: the rate the rig set is set again on the port that comes
+// back (the opener opens at the first one), also when it was set while the port was gone.
+TEST(ReopeningLinkRate, TheRateSetIsKeptAcrossAVanishedPort) {
+  std::vector<testing::FakeSerialPort*> ports;
+  ReopenOptions o;
+  o.retry_period_s = 0.5;
+  ReopeningLink link(
+      "laser",
+      [&]() -> std::unique_ptr<ByteLink> {
+        auto p = std::make_unique<testing::FakeSerialPort>(19200);
+        ports.push_back(p.get());
+        return p;
+      },
+      o);
+  ASSERT_TRUE(link.rig_sets_bit_rate());
+  link.set_bit_rate(115200);
+  EXPECT_EQ(ports[0]->bit_rate(), 115200u);
+  EXPECT_EQ(link.bit_rate(), 115200u);
+
+  ports[0]->pull();
+  std::vector<uint8_t> buf(16);
+  EXPECT_EQ(link.read_available(buf), 0u);
+  ASSERT_FALSE(link.is_up());
+  EXPECT_TRUE(link.rig_sets_bit_rate());  // still a serial port while it is gone
+  EXPECT_EQ(link.bit_rate(), 115200u);
+  link.maintain(10.0);
+  link.maintain(10.6);
+  ASSERT_TRUE(link.is_up());
+  ASSERT_EQ(ports.size(), 2u);
+  EXPECT_EQ(ports[1]->bit_rate(), 115200u);
+
+  ports[1]->pull();
+  EXPECT_EQ(link.read_available(buf), 0u);
+  link.set_bit_rate(57600);  // RS or SS while the adapter is out
+  EXPECT_EQ(link.bit_rate(), 57600u);
+  link.maintain(20.0);
+  link.maintain(20.6);
+  ASSERT_TRUE(link.is_up());
+  EXPECT_EQ(ports[2]->bit_rate(), 57600u);
+  EXPECT_EQ(link.reopened_count(), 2u);
+}
+
+TEST_F(ReopeningLinkTest, APtyBehindItSetsNoRate) {
+  ReopeningLink link = make();
+  EXPECT_FALSE(link.rig_sets_bit_rate());
+  EXPECT_THROW(link.set_bit_rate(57600), TransportError);
 }
 
 }  // namespace
