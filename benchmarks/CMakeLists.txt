@@ -41,6 +41,9 @@ icam_benchmark(bench_codecs SOURCES bench_codecs.cpp
 if(NOT ICAM_BOARD_ONLY)
   icam_benchmark(bench_hokuyo SOURCES bench_hokuyo.cpp
     LIBS rig_devices_hokuyo rig_world benchmark::benchmark)
+  # Its timing as a client of `benchrig hokuyo` sees it: hokuyo_timing path/to/benchrig.
+  icam_benchmark(hokuyo_timing SOURCES hokuyo_timing.cpp LIBS rig_conform rig_sim)
+  target_compile_definitions(hokuyo_timing PRIVATE ICAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
 # 2. Flash and static RAM per board: the Cortex-M4 build of every firmware source with the

@@ -13,7 +13,10 @@ namespace {
 
 constexpr int kPollMs = 1;                // the device's own timing is far coarser than that
 constexpr double kBitsPerByte = 10.0;     // 8N1
-constexpr double kIdleCreditBytes = 64.0; // what an idle line may send back to back
+// An idle line may send this long's worth of bytes back to back: two poll periods, what
+// the loop's own wake-up granularity needs. (64 bytes, as before, let the first 33 ms of a
+// reply at 19200 bit/s arrive at once, measured with benchmarks/hokuyo_timing.)
+constexpr double kIdleCreditS = 0.002;
 constexpr auto kFlushTimeout = std::chrono::seconds(2);  // the old rate's bytes must go
 
 }  // namespace
@@ -119,7 +122,8 @@ void DeviceServer::loop() {
       // of its own, and the device's idea of its busy UART must match what the client sees.
       credit_bytes += (t - last_t) * rate_ / kBitsPerByte;
       last_t = t;
-      if (pending.empty()) credit_bytes = std::min(credit_bytes, kIdleCreditBytes);
+      if (pending.empty())
+        credit_bytes = std::min(credit_bytes, std::max(1.0, kIdleCreditS * rate_ / kBitsPerByte));
       const size_t allowed = std::min(pending.size(), static_cast<size_t>(credit_bytes));
       if (allowed > 0) {
         const size_t w = link_.write({pending.data(), allowed});
