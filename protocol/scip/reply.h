@@ -48,11 +48,18 @@ struct KeyRecord {
   char value[kMaxValueChars + 1] = {};  // NUL-terminated
 };
 
+// What a value from a repaired line reads: 0, below every sensor's DMIN, so consumers
+// treat it like the sensor's own error codes (no measurement).
+constexpr uint32_t kRepairedValue = 0;
+
 struct ScanResult {
   uint32_t stamp_ms = 0;
   ScanParams params;          // of the command the reply answers (start, end, cluster, ...)
   uint8_t remaining = 0;      // MD blocks: the count in the echo
   size_t count = 0;           // values received
+  // Data lines that failed their checksum, length or encoding and were repaired (only with
+  // ReplyParser::set_line_repair): the values they carried read kRepairedValue.
+  uint16_t repaired_lines = 0;
   const uint32_t* ranges_mm = nullptr;    // the caller's buffer
   const uint32_t* intensities = nullptr;  // null unless GE/ME
 };
@@ -82,6 +89,7 @@ struct ReplyCounters {
   uint32_t replies = 0;
   uint32_t blank_lines_skipped = 0;
   uint32_t abandoned = 0;  // replies cut short by a new expect() (the client gave up on them)
+  uint32_t lines_repaired = 0;  // scan data lines replaced by kRepairedValue (line repair on)
   uint32_t errors[static_cast<size_t>(ReplyError::kCount)] = {};
   uint32_t error(ReplyError e) const { return errors[static_cast<size_t>(e)]; }
 };

@@ -4,6 +4,7 @@
 
 #include "protocol/scip/command_builder.h"
 #include "protocol/scip/encoding.h"
+#include "protocol/scip/reply_formatter.h"  // kDataLineChars: the sensor's line length
 
 namespace icam::scip {
 
@@ -74,6 +75,8 @@ void ReplyParser::begin_reply() {
   acc_ = 0;
   acc_chars_ = 0;
   next_is_intensity_ = false;
+  value_damaged_ = false;
+  data_chars_ = 0;
   line_index_ = 0;
 }
 
@@ -314,44 +317,81 @@ void ReplyParser::on_scan_data() {
     else succeed();
     return;
   }
-  if (n < 2) {
-    fault(ReplyError::kBadEncoding, false);
-    return;
-  }
-  if (checksum(line_.data(), n - 1) != line_[n - 1]) {
-    fault(ReplyError::kChecksum, false);
-    return;
-  }
-  const uint8_t range_width = range_chars(expected_.kind);
-  const bool intensity = has_intensity(expected_.kind);
-  for (size_t i = 0; i + 1 < n; ++i) {
-    const uint8_t c = line_[i];
-    if (!is_encoded_char(c)) {
-      fault(ReplyError::kBadEncoding, false);
+  bool damaged = n < 2 || checksum(line_.data(), n - 1) != line_[n - 1];
+  for (size_t i = 0; !damaged && i + 1 < n; ++i) damaged = !is_encoded_char(line_[i]);
+  // With repair on, a line is also damaged when its length is not the one the sensor sends
+  // there (a byte lost or added whose checksum matched by chance, 1 in 64): decoding it
+  // would shift every later value of the line.
+  if (!damaged && repair_lines_) damaged = n - 1 != expected_line_chars();
+  if (damaged) {
+    if (repair_lines_ && repair_data_line()) return;
+    if (repair_lines_ && expected_line_chars() == 0) {
+      fault(ReplyError::kDataLength, false);  // a line beyond the scan's last one
       return;
     }
-    acc_ = (acc_ << 6) | static_cast<uint32_t>(c - kCharOffset);
-    ++acc_chars_;
-    const uint8_t width = next_is_intensity_ ? 3 : range_width;
-    if (acc_chars_ < width) continue;
-    if (next_is_intensity_) {
-      intensities_[result_.reply.scan.count - 1] = acc_;
-      next_is_intensity_ = false;
-    } else {
-      if (result_.reply.scan.count >= expected_values_) {
-        fault(ReplyError::kDataLength, false);
-        return;
-      }
-      if (result_.reply.scan.count >= capacity_) {
-        fault(ReplyError::kScanTooLarge, false);
-        return;
-      }
-      ranges_[result_.reply.scan.count++] = acc_;
-      next_is_intensity_ = intensity;
-    }
-    acc_ = 0;
-    acc_chars_ = 0;
+    fault(n >= 2 && checksum(line_.data(), n - 1) != line_[n - 1] ? ReplyError::kChecksum
+                                                                  : ReplyError::kBadEncoding,
+          false);
+    return;
   }
+  for (size_t i = 0; i + 1 < n; ++i) {
+    acc_ = (acc_ << 6) | static_cast<uint32_t>(line_[i] - kCharOffset);
+    ++acc_chars_;
+    ++data_chars_;
+    if (!store_value(acc_)) return;
+  }
+}
+
+// Once a value's characters are all in: store it (kRepairedValue if any came from a bad
+// line). False after a fault.
+bool ReplyParser::store_value(uint32_t v) {
+  const uint8_t width = next_is_intensity_ ? 3 : range_chars(expected_.kind);
+  if (acc_chars_ < width) return true;
+  if (value_damaged_) v = kRepairedValue;
+  if (next_is_intensity_) {
+    intensities_[result_.reply.scan.count - 1] = v;
+    next_is_intensity_ = false;
+  } else {
+    if (result_.reply.scan.count >= expected_values_) {
+      fault(ReplyError::kDataLength, false);
+      return false;
+    }
+    if (result_.reply.scan.count >= capacity_) {
+      fault(ReplyError::kScanTooLarge, false);
+      return false;
+    }
+    ranges_[result_.reply.scan.count++] = v;
+    next_is_intensity_ = has_intensity(expected_.kind);
+  }
+  acc_ = 0;
+  acc_chars_ = 0;
+  value_damaged_ = false;
+  return true;
+}
+
+// A damaged data line stands for the characters the sensor sent in it: kDataLineChars, or
+// what is left of the scan when fewer. False when nothing can be left (the scan is already
+// complete: the line is surplus, not damaged).
+size_t ReplyParser::expected_line_chars() const {
+  const size_t per_value = range_chars(expected_.kind) + (has_intensity(expected_.kind) ? 3u : 0u);
+  const size_t total = static_cast<size_t>(expected_values_) * per_value;
+  if (data_chars_ >= total) return 0;
+  const size_t left = total - data_chars_;
+  return left < kDataLineChars ? left : kDataLineChars;
+}
+
+bool ReplyParser::repair_data_line() {
+  const size_t chars = expected_line_chars();
+  if (chars == 0) return false;
+  for (size_t i = 0; i < chars; ++i) {
+    value_damaged_ = true;
+    ++acc_chars_;
+    ++data_chars_;
+    if (!store_value(kRepairedValue)) return true;  // store_value reported the fault
+  }
+  ++result_.reply.scan.repaired_lines;
+  ++counters_.lines_repaired;
+  return true;
 }
 
 }  // namespace icam::scip

@@ -38,6 +38,14 @@ class ReplyParser {
   bool expect(const Command& cmd);
   void clear_expectation();
   bool expecting() const { return has_expectation_; }
+  // Line repair (off by default): a scan data line that fails its checksum, has the wrong
+  // length or a character outside the encoding no longer fails the scan. Its place in the
+  // value stream is known (every line but the last carries 64 characters, scip2.md "Framing"), so
+  // the values it touched read kRepairedValue and the rest of the scan is kept; the result
+  // says how many lines were repaired (ScanResult::repaired_lines). On a noisy line
+  // (1e-3 byte errors, a 0.8 kB block) most blocks have one bad line: without repair more
+  // than half the scans are lost, with it a few degrees of one.
+  void set_line_repair(bool on) { repair_lines_ = on; }
   bool streaming() const { return streaming_; }
 
   // Consumes bytes until a result is complete or the input ends; returns bytes consumed.
@@ -67,6 +75,9 @@ class ReplyParser {
   bool looks_like_stream_echo() const;
   bool line_is_expected_echo() const;
   void add_value(uint32_t v);
+  bool repair_data_line();
+  size_t expected_line_chars() const;
+  bool store_value(uint32_t v);
 
   uint32_t* ranges_;
   uint32_t* intensities_;
@@ -87,6 +98,9 @@ class ReplyParser {
   uint32_t acc_ = 0;
   uint8_t acc_chars_ = 0;
   bool next_is_intensity_ = false;
+  bool repair_lines_ = false;
+  bool value_damaged_ = false;  // the value being accumulated lost characters to a bad line
+  size_t data_chars_ = 0;       // data characters of this scan so far (repaired ones included)
 
   bool has_result_ = false;
   // The reply is built in place in result_ (one Reply of RAM, not two): a result is valid

@@ -42,6 +42,7 @@ ScipClient::ScipClient(const ScipClientParams& params, hal::Uart& uart, const ha
       clock_(clock),
       stamps_(params.stamp_jump_tolerance_ms),
       parser_(in_flight_, nullptr, kMaxValues) {
+  parser_.set_line_repair(params_.max_repaired_lines != 0);
   rate_control_ = has_bit_rate(params_.model) && params_.bit_rate_bps != 0;
   if (rate_control_) {
     if (uart_.set_bit_rate(params_.bit_rate_bps)) {
@@ -420,6 +421,9 @@ void ScipClient::on_fault(const scip::ReplyFault& fault, uint32_t now_ms) {
   skipping_ = false;
   const bool checksum = fault.error == ReplyError::kChecksum;
   if (phase_ == Phase::kStreaming) {
+    // A block whose echo matched is our stream, alive: damage on the line (noise, a byte
+    // lost) is not a stall, and restarting MD would only lose the next blocks too.
+    last_progress_ms_ = now_ms;
     if (checksum) {
       ++counters_.scans_dropped_checksum;
       last_fault_ = ScipFault::kChecksum;
@@ -564,6 +568,11 @@ void ScipClient::accept_scan(const scip::ScanResult& scan, uint32_t now_ms) {
     last_fault_ = ScipFault::kMalformed;
     return;
   }
+  if (scan.repaired_lines > params_.max_repaired_lines) {
+    ++counters_.scans_dropped_checksum;
+    last_fault_ = ScipFault::kChecksum;
+    return;
+  }
   for (size_t i = 0; i < scan.count; ++i) {
     if (scan.ranges_mm[i] > kMaxRangeMm) {
       ++counters_.scans_dropped_malformed;
@@ -585,6 +594,11 @@ void ScipClient::accept_scan(const scip::ScanResult& scan, uint32_t now_ms) {
     case StampUnwrapper::Verdict::kOk: break;
   }
   ++counters_.scans_good;
+  if (scan.repaired_lines != 0) {
+    ++counters_.scans_repaired;
+    counters_.lines_repaired += scan.repaired_lines;
+    last_fault_ = ScipFault::kChecksum;
+  }
   last_progress_ms_ = now_ms;
   recovering_ = false;
   if (stalled_) {

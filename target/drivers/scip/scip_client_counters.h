@@ -10,6 +10,8 @@ struct ScipClientCounters {
   uint32_t scans_dropped_checksum = 0;   // a line of the block failed its checksum
   uint32_t scans_dropped_malformed = 0;  // wrong value count, bad encoding, range > 65535 mm
   uint32_t scans_dropped_repeated_stamp = 0;
+  uint32_t scans_repaired = 0;           // accepted with damaged lines (max_repaired_lines)
+  uint32_t lines_repaired = 0;           // damaged data lines in accepted scans
   uint32_t scans_missed = 0;             // good, but the consumer still held the previous one
   uint32_t stamp_jumps = 0;              // sensor stamp did not follow the board clock
   uint32_t timeouts = 0;                 // no reply in time, or a reply/block stopped half way

@@ -79,6 +79,14 @@ struct ScipClientParams {
   // nine times what 115200 bit/s delivers.
   uint16_t max_rx_bytes_per_step = 1024;
 
+  // --- damaged blocks ---------------------------------------------------------------------
+  // A scan block with up to this many damaged data lines (checksum, length or encoding) is
+  // kept, the values of those lines reading 0 (no measurement: below DMIN); more, and the
+  // block is dropped (counted in scans_dropped_checksum). Range [0, 20]; 0: every damaged
+  // block is dropped, as Hokuyo's library does. 3 lines of a 271-value UTM-30LX block (13
+  // lines) are about 63 values, 23 % of the scan: the walls are still seen on either side.
+  uint8_t max_repaired_lines = 3;
+
   // --- time stamps ------------------------------------------------------------------------
   // A sensor stamp whose advance differs from the board clock's advance between the same two
   // scans by more than this is a jump (counted; the unwrapped stamp follows the board clock

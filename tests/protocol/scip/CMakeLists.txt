@@ -6,5 +6,6 @@ icam_test(scip_protocol_tests
     reply_formatter_test.cpp
     reply_parser_test.cpp
     reply_parser_fault_test.cpp
+    reply_parser_repair_test.cpp
   LIBS icam_protocol_scip
   LABELS protocol)

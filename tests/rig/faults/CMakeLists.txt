@@ -30,9 +30,9 @@ function(icam_fault_mission name)
   add_test(NAME faults.${name} COMMAND fault_mission ${args})
   set_tests_properties(faults.${name} PROPERTIES LABELS "faults;mission" TIMEOUT ${F_TIMEOUT})
 endfunction()
-# faults_exp1_byte_errors (1e-3 on every wire) is flown by hand for now: the vehicle and
-# telemetry wires pass, but with laser byte errors the firmware collides at the first corner
-# (the faults issue stays open for it); it joins the suite when it passes.
+# exp1 with 1e-3 byte errors on every wire: the SCIP client repairs damaged data lines
+# (max_repaired_lines) instead of dropping the block, and a damaged block is not a stall.
+icam_fault_mission(faults_exp1_byte_errors)
 icam_fault_mission(faults_exp1_cable_pull RECOVER_MAX_S 2)
 icam_fault_mission(faults_exp1_stream_stop RECOVER_MAX_S 2)
 icam_fault_mission(faults_exp1_mix)

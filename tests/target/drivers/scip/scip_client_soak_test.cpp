@@ -88,18 +88,28 @@ TEST_P(ScipClientSoak, EveryFaultIsSurvivedAndNothingFalseIsPublished) {
   EXPECT_EQ(bench.client->state(), ScipClientState::kStreaming);
   ASSERT_GT(faults, 0);
 
-  // Nothing false was published.
+  // Nothing false was published: every value is the one sent, or (a repaired line of a
+  // damaged block) reads kRepairedValue, and the client counted each such scan.
+  uint32_t repaired = 0;
   for (size_t k = 0; k < bench.scans.size(); ++k) {
     const GotScan& g = bench.scans[k];
     bool found = false;
+    bool found_repaired = false;
     for (const SentBlock& b : bench.sensor->blocks) {
-      if (b.stamp_raw != g.sensor_stamp_raw || b.corrupted || b.repeated_stamp) continue;
+      if (b.stamp_raw != g.sensor_stamp_raw || b.repeated_stamp) continue;
       if (b.ranges_mm.size() != g.ranges_mm.size()) continue;
       bool same = true;
-      for (size_t i = 0; i < b.ranges_mm.size(); ++i) same = same && b.ranges_mm[i] == g.ranges_mm[i];
-      found = found || same;
+      bool same_but_repaired = true;
+      for (size_t i = 0; i < b.ranges_mm.size(); ++i) {
+        same = same && b.ranges_mm[i] == g.ranges_mm[i];
+        same_but_repaired = same_but_repaired && (b.ranges_mm[i] == g.ranges_mm[i] ||
+                                                  g.ranges_mm[i] == scip::kRepairedValue);
+      }
+      found = found || (same && !b.corrupted);
+      found_repaired = found_repaired || (same_but_repaired && b.corrupted);
     }
-    EXPECT_TRUE(found) << "scan " << k << " was never sent intact";
+    if (!found && found_repaired) ++repaired;
+    EXPECT_TRUE(found || found_repaired) << "scan " << k << " was never sent (or repaired)";
     if (k > 0) {
       EXPECT_GT(g.sensor_stamp_ms, bench.scans[k - 1].sensor_stamp_ms) << "scan " << k;
     }
@@ -108,6 +118,10 @@ TEST_P(ScipClientSoak, EveryFaultIsSurvivedAndNothingFalseIsPublished) {
   EXPECT_EQ(c.scans_good, bench.scans.size() + c.scans_missed);
   EXPECT_EQ(c.scans_missed, 0u);  // the test's consumer always releases at once
   EXPECT_EQ(c.recoveries, c.stalls);
+  // A flipped byte may hit a data line without changing its values' meaning (its checksum
+  // character) or a line the repair cannot place (the stamp): repaired scans are counted,
+  // at least those seen with a value replaced.
+  EXPECT_GE(c.scans_repaired, repaired);
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, ScipClientSoak, ::testing::Values(1u, 2u, 3u, 4u, 5u, 6u, 7u, 8u, 9u, 10u));

@@ -51,7 +51,9 @@ TEST(ScipClientStream, ScansCarryTheSensorsRangesAndBothStamps) {
 }
 
 TEST(ScipClientStream, CorruptedChecksumDropsThatScanAndTakesTheNext) {
-  ScipBench bench;
+  drivers::ScipClientParams params = slam_params();
+  params.max_repaired_lines = 0;  // no line repair: Hokuyo's library's behaviour
+  ScipBench bench({}, params);
   ASSERT_TRUE(bench.run_until_scans(3, 3000));
   bench.sensor->corrupt_blocks = 1;
   ASSERT_TRUE(bench.run_until_scans(6, 2000));
@@ -68,6 +70,50 @@ TEST(ScipClientStream, CorruptedChecksumDropsThatScanAndTakesTheNext) {
   EXPECT_EQ(bench.scans[3].sensor_stamp_ms - bench.scans[2].sensor_stamp_ms, 2 * kStreamPeriodMs);
   // No recovery for one bad line: the stream is fine.
   EXPECT_EQ(bench.counters().stalls, 0u);
+  EXPECT_EQ(bench.client->state(), ScipClientState::kStreaming);
+}
+
+TEST(ScipClientStream, DamagedBlocksKeepTheStreamAliveWithoutARestart) {
+  // Five damaged blocks in a row (1 s, beyond the 600 ms stall time-out) with repair off:
+  // each is dropped, but each proves the stream runs, so no QT/MD restart (which would
+  // lose the blocks after them too).
+  drivers::ScipClientParams params = slam_params();
+  params.max_repaired_lines = 0;
+  ScipBench bench({}, params);
+  ASSERT_TRUE(bench.run_until_scans(3, 3000));
+  const uint32_t from_ms = bench.clock.true_ms();
+  bench.sensor->corrupt_blocks = 5;
+  ASSERT_TRUE(bench.run_until_scans(5, 3000));
+  const auto& c = bench.counters();
+  EXPECT_EQ(c.scans_dropped_checksum, 5u);
+  EXPECT_EQ(c.stalls, 0u);
+  EXPECT_TRUE(commands_after(*bench.sensor, from_ms).empty());
+  EXPECT_EQ(bench.scans[3].sensor_stamp_ms - bench.scans[2].sensor_stamp_ms, 6 * kStreamPeriodMs);
+}
+
+TEST(ScipClientStream, CorruptedLineIsRepairedAndTheRestOfTheScanKept) {
+  ScipBench bench;  // default: up to max_repaired_lines damaged lines kept
+  ASSERT_TRUE(bench.run_until_scans(3, 3000));
+  bench.sensor->corrupt_blocks = 1;  // the first data line's checksum character
+  ASSERT_TRUE(bench.run_until_scans(6, 2000));
+  const auto& c = bench.counters();
+  EXPECT_EQ(c.scans_dropped_checksum, 0u);
+  EXPECT_EQ(c.scans_repaired, 1u);
+  EXPECT_EQ(c.lines_repaired, 1u);
+  EXPECT_EQ(bench.client->last_fault(), ScipFault::kChecksum);
+  const SentBlock* bad = nullptr;
+  for (const SentBlock& b : bench.sensor->blocks) {
+    if (b.corrupted) bad = &b;
+  }
+  ASSERT_NE(bad, nullptr);
+  const GotScan& g = bench.scans[3];
+  ASSERT_EQ(g.sensor_stamp_raw, bad->stamp_raw);  // the damaged block was published
+  ASSERT_EQ(g.ranges_mm.size(), bad->ranges_mm.size());
+  // The first data line holds 64 characters: values 0..20 whole and value 21 in part.
+  for (size_t i = 0; i < g.ranges_mm.size(); ++i) {
+    EXPECT_EQ(g.ranges_mm[i], i <= 21 ? scip::kRepairedValue : bad->ranges_mm[i]) << "value " << i;
+  }
+  EXPECT_EQ(c.stalls, 0u);
   EXPECT_EQ(bench.client->state(), ScipClientState::kStreaming);
 }
 
@@ -405,6 +451,8 @@ void expect_same(const Outcome& a, const Outcome& b) {
   const auto& y = b.counters;
   EXPECT_EQ(x.scans_good, y.scans_good);
   EXPECT_EQ(x.scans_dropped_checksum, y.scans_dropped_checksum);
+  EXPECT_EQ(x.scans_repaired, y.scans_repaired);
+  EXPECT_EQ(x.lines_repaired, y.lines_repaired);
   EXPECT_EQ(x.scans_dropped_malformed, y.scans_dropped_malformed);
   EXPECT_EQ(x.scans_dropped_repeated_stamp, y.scans_dropped_repeated_stamp);
   EXPECT_EQ(x.stamp_jumps, y.stamp_jumps);
@@ -419,7 +467,7 @@ TEST(ScipClientStream, ByteByByteAndChunkedDeliveryGiveTheSameScans) {
   const Outcome whole = run_faulty_scenario(SIZE_MAX, 0, 1);
   // The scenario did exercise every fault.
   ASSERT_GE(whole.ranges.size(), 15u);
-  EXPECT_EQ(whole.counters.scans_dropped_checksum, 1u);
+  EXPECT_EQ(whole.counters.scans_repaired, 1u);  // the corrupted block, its line repaired
   EXPECT_EQ(whole.counters.scans_dropped_repeated_stamp, 1u);
   EXPECT_EQ(whole.counters.stalls, 1u);
   EXPECT_EQ(whole.counters.recoveries, 1u);
