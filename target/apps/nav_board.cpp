@@ -51,7 +51,12 @@ NavBoard::NavBoard(const NavBoardParams& params, hal::Uart& vehicle, hal::Uart& 
       sticks_(autopilot_.controller().hover_sticks()) {}
 
 void NavBoard::on_pose(const boardlink::Pose& m) {
-  if ((m.flags & boardlink::kPoseValid) == 0) return;
+  if ((m.flags & boardlink::kPoseValid) == 0) {
+    // The SLAM board says its pose is not to be trusted (laser fault): hover from now on,
+    // not only once the last valid pose has timed out.
+    have_pose_ = false;
+    return;
+  }
   pose_ = m;
   pose_rx_ms_ = clock_.now_ms();
   have_pose_ = true;

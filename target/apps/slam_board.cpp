@@ -76,6 +76,7 @@ SlamBoard::SlamBoard(const SlamBoardParams& params, hal::Uart& laser, hal::Uart&
       telemetry_uart_(telemetry_uart),
       clock_(clock),
       laser_(laser_params(params), laser, clock),
+      scan_health_(params.scan_health),
       heading_(params.heading),
       slam_(params.slam),
       wall_sensor_(params.walls),
@@ -108,7 +109,15 @@ void SlamBoard::step() {
   if (telemetry_.take_resend_request(nullptr)) map_publisher_.request_snapshot();
   laser_.step();
   if (laser_.scan_ready()) {
-    process_scan(now_ms);
+    // A copy of the previous scan is not used at all; while the laser is in a fault (frozen
+    // ranges, stamps that do not advance) the pose goes out flagged invalid, so the nav
+    // board hovers, and the map is not updated.
+    const drivers::ScanView& view = laser_.latest_scan();
+    if (scan_health_.on_scan(view.ranges_mm, view.count, laser_.counters().scans_dropped_repeated_stamp)) {
+      process_scan(now_ms);
+    } else {
+      send_invalid_pose(view.board_stamp_ms);
+    }
     laser_.release();
   }
   map_publisher_.service(telemetry_.port());  // a snapshot goes out over as many steps as it needs
@@ -155,7 +164,8 @@ void SlamBoard::process_scan(uint32_t now_ms) {
   // at the map period; the pose is estimated on every scan for the controllers.
   const bool turning = nav_fresh && nav_.slam_should_pause();
   const bool map_due = !mapped_once_ || (now_ms - last_map_ms_) >= params_.map_period_ms;
-  const bool update_map = map_due && !turning;
+  const bool laser_ok = scan_health_.healthy();
+  const bool update_map = map_due && !turning && laser_ok;
   const slam::StepResult result = slam_.step(scan, yaw_rad, view.board_stamp_ms, update_map);
   const uint32_t t1_us = clock_.profile_us();
   ++scans_used_;
@@ -198,8 +208,9 @@ void SlamBoard::process_scan(uint32_t now_ms) {
   bp.yaw_mrad = rad_to_mrad(pose.yaw_rad);
   bp.vx_mm_s = clamp_speed_mm_s(slam_.velocity_x_mps());
   bp.vy_mm_s = clamp_speed_mm_s(slam_.velocity_y_mps());
-  bp.quality = heading.valid ? heading_quality_ : 0;
-  bp.flags = static_cast<uint8_t>(boardlink::kPoseValid | (result.map_updated ? boardlink::kPoseMapUpdated : 0));
+  bp.quality = heading.valid && laser_ok ? heading_quality_ : 0;
+  bp.flags = static_cast<uint8_t>((laser_ok ? boardlink::kPoseValid : 0) |
+                                  (result.map_updated ? boardlink::kPoseMapUpdated : 0));
   board_tx_.send(bp);
 
   boardlink::Walls bw;
@@ -225,6 +236,20 @@ void SlamBoard::process_scan(uint32_t now_ms) {
   tp.altitude_mm = nav_fresh ? nav_.altitude_mm : 0;
   tp.quality = bp.quality;
   telemetry_.send(tp);
+}
+
+void SlamBoard::send_invalid_pose(uint32_t stamp_ms) {
+  // The nav board hovers at once on a pose flagged invalid, rather than flying on the last
+  // valid one until the pose time-out (600 ms, 0.2 m at cruise speed).
+  boardlink::Pose bp;
+  bp.stamp_ms = stamp_ms;
+  const slam::Pose2& pose = slam_.pose();
+  bp.x_mm = metres_to_mm(pose.x_m);
+  bp.y_mm = metres_to_mm(pose.y_m);
+  bp.yaw_mrad = rad_to_mrad(pose.yaw_rad);
+  bp.quality = 0;
+  bp.flags = 0;
+  board_tx_.send(bp);
 }
 
 telemetry::MapLineData SlamBoard::to_wire(const slam::MapLine& line) {
@@ -257,7 +282,7 @@ void SlamBoard::send_periodic(uint32_t now_ms) {
     const bool nav_fresh = have_nav_ && (now_ms - nav_rx_ms_) < params_.nav_state_timeout_ms;
     boardlink::SlamState st;
     st.stamp_ms = now_ms;
-    st.state = laser_.state() == drivers::ScipClientState::kStreaming
+    st.state = laser_.state() == drivers::ScipClientState::kStreaming && scan_health_.healthy()
                    ? (nav_fresh && nav_.slam_should_pause() ? boardlink::SlamStateCode::kPaused
                                                             : boardlink::SlamStateCode::kMapping)
                    : boardlink::SlamStateCode::kLost;

@@ -11,6 +11,7 @@
 
 #include "protocol/boardlink/receiver.h"
 #include "target/apps/period.h"
+#include "target/apps/scan_health.h"
 #include "target/drivers/framed_port/framed_port.h"
 #include "target/drivers/scip/scip_client.h"
 #include "target/drivers/telemetry/map_publisher.h"
@@ -30,6 +31,7 @@ struct SlamBoardParams {
   heading::HeadingParams heading{};
   slam::SlamParams slam{};
   nav::WallSensingParams walls{};
+  ScanHealthParams scan_health{};  // frozen ranges, stamps that do not advance
   uint32_t map_period_ms = 1000;     // ms, range [200, 5000]: the paper's 1 Hz map update
   float initial_yaw_rad = 0.0f;      // rad: the known start heading (the world frame's x axis)
   uint32_t nav_state_timeout_ms = 1000;  // ms: no NavState this long → assume not turning
@@ -58,6 +60,7 @@ class SlamBoard final : private boardlink::Handler {
 
   const slam::OrthoSlam& slam() const { return slam_; }
   const drivers::ScipClient& laser() const { return laser_; }
+  const ScanHealth& scan_health() const { return scan_health_; }
   uint32_t slam_steps() const { return slam_steps_; }
   uint32_t map_revision() const { return map_publisher_.revision(); }
 
@@ -67,6 +70,7 @@ class SlamBoard final : private boardlink::Handler {
 
   void read_board_link();
   void process_scan(uint32_t now_ms);
+  void send_invalid_pose(uint32_t stamp_ms);
   float predicted_yaw_rad(bool nav_fresh);
   void publish_map();
   void send_periodic(uint32_t now_ms);
@@ -77,6 +81,7 @@ class SlamBoard final : private boardlink::Handler {
   hal::Uart& telemetry_uart_;
   const hal::Clock& clock_;
   drivers::ScipClient laser_;
+  ScanHealth scan_health_;
   heading::HeadingEstimator heading_;
   slam::OrthoSlam slam_;
   nav::WallSensor wall_sensor_;

@@ -45,6 +45,10 @@ icam_fault_mission(faults_room_door TIMEOUT 120 EXPECT "faults.entries.door.door
 icam_fault_mission(faults_room_stuck_ranges TIMEOUT 120 EXPECT "faults.entries.stuck_ranges.injected==4")
 icam_fault_mission(faults_room_repeat_stamps TIMEOUT 120
   EXPECT "faults.entries.repeat_stamps.injected==8" "${fw}.laser_timeouts>=1")
+# 20 repeated stamps (~4 s): the SLAM board's ScanHealth flags the pose invalid, the nav
+# board hovers until stamps advance again (3 good scans), then completes the lap.
+icam_fault_mission(faults_room_repeat_stamps_long TIMEOUT 120
+  EXPECT "faults.entries.repeat_stamps.injected==20" "${fw}.laser_timeouts>=1")
 icam_fault_mission(faults_room_stamp_jump TIMEOUT 120 EXPECT "faults.hokuyo.stamp_jumps_sent==2")
 icam_fault_mission(faults_room_reboot_scip11 TIMEOUT 120 RECOVER_MAX_S 2
   EXPECT "faults.entries.reboot.scip11_replies>=1" "${fw}.laser_timeouts>=1")
@@ -55,10 +59,12 @@ icam_fault_mission(faults_room_battery_sag TIMEOUT 120)
 icam_fault_mission(faults_room_pilot_take_over TIMEOUT 120)
 # Shipped but out of CI, because the firmware does not survive them (fly them by hand with
 # `benchrig run fixtures/scenarios/NAME.yaml`; each file's header says what happens):
-# - faults_room_stuck_ranges_long (40 stuck scans, ~8 s): nothing notices frozen ranges; the
-#   vehicle hits the east wall at t = 18.5 s (8 scans already cost the mission).
-# - faults_room_repeat_stamps_long (20 scans, ~4 s): the scans are refused and laser timeouts
-#   counted, but the vehicle flies on without scans into the east wall at t = 19 s.
+# - faults_room_stuck_ranges_long (40 stuck scans, ~8 s): the SLAM board sees the copies
+#   (ScanHealth), flags the pose invalid and the nav board hovers at once, so there is no
+#   collision any more; but hover is zero tilt, not a brake: the vehicle coasts 1.6 m in the
+#   8 s blind, and the SLAM does not find that offset when the scans return (map mean error
+#   0.33 m, mission not complete). Needs a braking safe state (open loop from the last
+#   velocity) or a SLAM relocalisation after a gap.
 # - faults_room_yaw_jump_large (80 deg): the heading prediction takes the vehicle's yaw jump
 #   and the heading locks 90 deg off (heading rms 87 deg, mission not complete).
 
