@@ -319,10 +319,14 @@ void ReplyParser::on_scan_data() {
   }
   bool damaged = n < 2 || checksum(line_.data(), n - 1) != line_[n - 1];
   for (size_t i = 0; !damaged && i + 1 < n; ++i) damaged = !is_encoded_char(line_[i]);
-  // With repair on, a line is also damaged when its length is not the one the sensor sends
-  // there (a byte lost or added whose checksum matched by chance, 1 in 64): decoding it
-  // would shift every later value of the line.
-  if (!damaged && repair_lines_) damaged = n - 1 != expected_line_chars();
+  // With repair on, a line that passes its checks but has a length other than the one the
+  // sensor sends there is not repaired but fails the scan: it is a short or long scan (or a
+  // byte lost or added whose checksum matched by chance, 1 in 64), and decoding it would
+  // shift every later value.
+  if (!damaged && repair_lines_ && n - 1 != expected_line_chars()) {
+    fault(ReplyError::kBadEncoding, false);
+    return;
+  }
   if (damaged) {
     if (repair_lines_ && repair_data_line()) return;
     if (repair_lines_ && expected_line_chars() == 0) {

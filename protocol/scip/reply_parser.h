@@ -38,8 +38,8 @@ class ReplyParser {
   bool expect(const Command& cmd);
   void clear_expectation();
   bool expecting() const { return has_expectation_; }
-  // Line repair (off by default): a scan data line that fails its checksum, has the wrong
-  // length or a character outside the encoding no longer fails the scan. Its place in the
+  // Line repair (off by default): a scan data line that fails its checksum or has a
+  // character outside the encoding no longer fails the scan. Its place in the
   // value stream is known (every line but the last carries 64 characters, scip2.md "Framing"), so
   // the values it touched read kRepairedValue and the rest of the scan is kept; the result
   // says how many lines were repaired (ScanResult::repaired_lines). On a noisy line

@@ -12,7 +12,7 @@
 namespace icam::telemetry {
 
 constexpr framing::LinkId kLink = framing::LinkId::kTelemetry;
-constexpr uint8_t kVersion = 1;
+constexpr uint8_t kVersion = 2;  // 2: FaultCounters has 17 counters (was 12)
 constexpr uint32_t kBitRate = 115200;  // 8N1 to the WLAN module's serial bridge
 
 constexpr uint8_t kSourceSlamBoard = 0x02;
@@ -46,6 +46,12 @@ enum class Fault : uint8_t {
   kSlamOverruns,        // SLAM steps longer than their 1 s period
   kMapFull,             // lines refused because the map was full
   kWatchdogResets,
+  // version 2: what the SLAM board detects in a well-formed laser stream and the IMU yaw
+  kLaserStampJumps,     // sensor stamp did not follow the board clock (scan kept)
+  kLaserRepeatedStamps, // scans dropped because their stamp did not advance
+  kLaserFrozenScans,    // scans bit-identical to the one before (not used)
+  kLaserRepairedScans,  // scans kept with damaged data lines (those values dropped)
+  kVehicleYawJumps,     // IMU yaw changes between scans too fast for a turn (not used)
   kCount
 };
 constexpr size_t kFaultCount = static_cast<size_t>(Fault::kCount);

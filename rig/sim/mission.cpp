@@ -709,7 +709,9 @@ int Mission::finish() {
     // What the firmware detected: its FaultCounters telemetry (last received, per board).
     static const char* const kFaultNames[] = {"laser_errors", "laser_timeouts", "quadlink_crc", "quadlink_dropped",
                                               "quadlink_gaps", "boardlink_crc", "boardlink_gaps", "uart_rx_overruns",
-                                              "uart_tx_overruns", "slam_overruns", "map_full", "watchdog_resets"};
+                                              "uart_tx_overruns", "slam_overruns", "map_full", "watchdog_resets",
+                                              "laser_stamp_jumps", "laser_repeated_stamps", "laser_frozen_scans",
+                                              "laser_repaired_scans", "vehicle_yaw_jumps"};
     nlohmann::json fw = nlohmann::json::object();
     for (const auto& [source, fc] : ground_->fault_counters()) {
       nlohmann::json c = nlohmann::json::object();

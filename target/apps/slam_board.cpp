@@ -136,8 +136,16 @@ float SlamBoard::predicted_yaw_rad(bool nav_fresh) {
     float delta = static_cast<float>(nav_.vehicle_yaw_mrad - last_vehicle_yaw_mrad_) * 0.001f;
     while (delta > kHalfTurnRad) delta -= 2.0f * kHalfTurnRad;
     while (delta < -kHalfTurnRad) delta += 2.0f * kHalfTurnRad;
-    predicted += delta;
+    // Timed by the NavState stamps (the nav board's clock, when the yaw was read), not by
+    // the scans: two scans close together may carry yaws a whole NavState period apart.
+    const float max_rad = params_.max_vehicle_yaw_rate_rps * static_cast<float>(nav_.stamp_ms - last_vehicle_yaw_ms_) * 0.001f;
+    if (fabsf(delta) <= max_rad) {
+      predicted += delta;
+    } else {
+      ++vehicle_yaw_jumps_;  // the IMU's new zero is taken as it is: later changes are turns again
+    }
   }
+  last_vehicle_yaw_ms_ = nav_.stamp_ms;
   last_vehicle_yaw_mrad_ = nav_.vehicle_yaw_mrad;
   have_vehicle_yaw_ = true;
   return predicted;
@@ -312,6 +320,11 @@ void SlamBoard::send_periodic(uint32_t now_ms) {
                                                        board_tx_.counters().frames_deferred +
                                                        telemetry_.port().counters().frames_deferred);
     fc[telemetry::Fault::kMapFull] = saturate16(slam_.map().dropped_full());
+    fc[telemetry::Fault::kLaserStampJumps] = saturate16(c.stamp_jumps);
+    fc[telemetry::Fault::kLaserRepeatedStamps] = saturate16(c.scans_dropped_repeated_stamp);
+    fc[telemetry::Fault::kLaserFrozenScans] = saturate16(scan_health_.counters().frozen_scans);
+    fc[telemetry::Fault::kLaserRepairedScans] = saturate16(c.scans_repaired);
+    fc[telemetry::Fault::kVehicleYawJumps] = saturate16(vehicle_yaw_jumps_);
     telemetry_.send(fc);
   }
 }

@@ -18,6 +18,8 @@ constexpr uint8_t kMaxAttempts = 3;
 // being switched is not going to switch, and the connect starts over.
 constexpr uint8_t kMaxHandshakeRounds = 3;
 constexpr uint16_t kMaxRangeMm = 0xFFFFu;
+constexpr uint32_t kCharsPerValue = 3;  // MD: 3-character ranges
+constexpr uint32_t kLineChars = 64;     // data characters per block line (scip2.md "Framing")
 constexpr char kScip11Refusal = 'E';
 constexpr uint8_t kTm2Leave = 2;
 constexpr uint8_t kUnlimitedScans = 0;
@@ -568,7 +570,10 @@ void ScipClient::accept_scan(const scip::ScanResult& scan, uint32_t now_ms) {
     last_fault_ = ScipFault::kMalformed;
     return;
   }
-  if (scan.repaired_lines > params_.max_repaired_lines) {
+  // At least half of the block's lines must be the sensor's: a small scan with its one line
+  // repaired would be nothing but zeros.
+  const uint32_t lines = (uint32_t{geometry_.values} * kCharsPerValue + kLineChars - 1u) / kLineChars;
+  if (scan.repaired_lines > params_.max_repaired_lines || 2u * scan.repaired_lines > lines) {
     ++counters_.scans_dropped_checksum;
     last_fault_ = ScipFault::kChecksum;
     return;

@@ -77,7 +77,7 @@ TEST(ReadmeVectors, BoardLinkReadmeFramesDecode) {
   expect_good<boardlink::Receiver, BoardNull>("protocol/boardlink/README.md", 3);
 }
 TEST(ReadmeVectors, TelemetryReadmeFramesDecode) {
-  expect_good<telemetry::Receiver, TeleNull>("protocol/telemetry/README.md", 2);
+  expect_good<telemetry::Receiver, TeleNull>("protocol/telemetry/README.md", 3);
 }
 TEST(ReadmeVectors, LockstepReadmeFramesDecode) {
   expect_good<lockstep::Receiver, LockNull>("protocol/lockstep/README.md", 2);

@@ -117,13 +117,6 @@ TEST(ScipReplyRepair, BitFlipDroppedOrAddedByteCostsOnlyThatLine) {
       {"checksum char hit", 3, [](std::string& l) { l[64] ^= 0x01; }},
       {"char outside the encoding", 2, [](std::string& l) { l[7] = static_cast<char>(l[7] ^ 0x40); }},
       {"last, short line", 4, [](std::string& l) { l[3] ^= 0x02; }},
-      {"lost byte whose checksum still matches", 1,
-       [](std::string& l) {
-         // drop one character and fix the checksum: only the length tells
-         std::string t = l.substr(0, 64);
-         t.erase(30, 1);
-         l = t + definition_checksum(t) + "\n";
-       }},
   };
   for (const Damage& d : damages) {
     for (Feeding how : kAllFeedings) {
@@ -140,6 +133,24 @@ TEST(ScipReplyRepair, BitFlipDroppedOrAddedByteCostsOnlyThatLine) {
       EXPECT_EQ(h.results[1].reply.scan.repaired_lines, 0u);
       EXPECT_EQ(h.parser.counters().lines_repaired, 1u);
     }
+  }
+}
+
+TEST(ScipReplyRepair, AGoodLineOfTheWrongLengthFailsTheBlockRatherThanShiftIt) {
+  for (size_t k : {size_t{1}, size_t{4}}) {  // a full line, and the last (short) one
+    std::vector<std::string> lines = data_lines();
+    // drop one character and fix the checksum: only the length tells (a short scan, or a
+    // lost byte the checksum missed)
+    std::string t = lines[k].substr(0, lines[k].size() - 2);
+    t.erase(2, 1);
+    lines[k] = t + definition_checksum(t) + "\n";
+    Harness h(true);
+    h.feed(block(lines) + block(data_lines()));
+    ASSERT_EQ(h.results.size(), 2u);
+    EXPECT_FALSE(h.results[0].ok) << "line " << k;
+    EXPECT_EQ(h.results[0].fault.error, ReplyError::kBadEncoding);
+    EXPECT_TRUE(h.results[1].ok);
+    EXPECT_EQ(h.parser.counters().lines_repaired, 0u);
   }
 }
 

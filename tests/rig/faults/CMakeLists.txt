@@ -30,31 +30,37 @@ function(icam_fault_mission name)
   add_test(NAME faults.${name} COMMAND fault_mission ${args})
   set_tests_properties(faults.${name} PROPERTIES LABELS "faults;mission" TIMEOUT ${F_TIMEOUT})
 endfunction()
+set(fw faults.firmware_fault_counters.2)  # the SLAM board's FaultCounters
 # exp1 with 1e-3 byte errors on every wire: the SCIP client repairs damaged data lines
 # (max_repaired_lines) instead of dropping the block, and a damaged block is not a stall.
-icam_fault_mission(faults_exp1_byte_errors)
+icam_fault_mission(faults_exp1_byte_errors EXPECT "${fw}.laser_repaired_scans>=50")
 icam_fault_mission(faults_exp1_cable_pull RECOVER_MAX_S 2)
 icam_fault_mission(faults_exp1_stream_stop RECOVER_MAX_S 2)
 icam_fault_mission(faults_exp1_mix)
 
 # One fault kind each, on room.yaml's lap (81 s simulated, 1-2 s of wall time each). Every
 # one also checks that each entry injected something (fault_mission).
-set(fw faults.firmware_fault_counters.2)  # the SLAM board's FaultCounters
 icam_fault_mission(faults_room_gust TIMEOUT 120)
 icam_fault_mission(faults_room_door TIMEOUT 120 EXPECT "faults.entries.door.door_open_fraction==1")
-icam_fault_mission(faults_room_stuck_ranges TIMEOUT 120 EXPECT "faults.entries.stuck_ranges.injected==4")
+icam_fault_mission(faults_room_stuck_ranges TIMEOUT 120
+  EXPECT "faults.entries.stuck_ranges.injected==4" "${fw}.laser_frozen_scans==4")
 icam_fault_mission(faults_room_repeat_stamps TIMEOUT 120
   EXPECT "faults.entries.repeat_stamps.injected==8" "${fw}.laser_timeouts>=1")
 # 20 repeated stamps (~4 s): the SLAM board's ScanHealth flags the pose invalid, the nav
 # board hovers until stamps advance again (3 good scans), then completes the lap.
 icam_fault_mission(faults_room_repeat_stamps_long TIMEOUT 120
-  EXPECT "faults.entries.repeat_stamps.injected==20" "${fw}.laser_timeouts>=1")
-icam_fault_mission(faults_room_stamp_jump TIMEOUT 120 EXPECT "faults.hokuyo.stamp_jumps_sent==2")
+  EXPECT "faults.entries.repeat_stamps.injected==20" "${fw}.laser_timeouts>=1"
+         "${fw}.laser_repeated_stamps>=10")
+icam_fault_mission(faults_room_stamp_jump TIMEOUT 120
+  EXPECT "faults.hokuyo.stamp_jumps_sent==2" "${fw}.laser_stamp_jumps>=2")
 icam_fault_mission(faults_room_reboot_scip11 TIMEOUT 120 RECOVER_MAX_S 2
   EXPECT "faults.entries.reboot.scip11_replies>=1" "${fw}.laser_timeouts>=1")
 icam_fault_mission(faults_room_baro_stuck TIMEOUT 120)
 icam_fault_mission(faults_room_baro_noise TIMEOUT 120)
-icam_fault_mission(faults_room_yaw_jump TIMEOUT 120)
+icam_fault_mission(faults_room_yaw_jump TIMEOUT 120 EXPECT "${fw}.vehicle_yaw_jumps==1")
+# 80 deg: the SLAM board gates the IMU yaw change (max_vehicle_yaw_rate_rps), so the jump
+# does not steer the heading histogram's 90 deg ambiguity.
+icam_fault_mission(faults_room_yaw_jump_large TIMEOUT 120 EXPECT "${fw}.vehicle_yaw_jumps==1")
 icam_fault_mission(faults_room_battery_sag TIMEOUT 120)
 icam_fault_mission(faults_room_pilot_take_over TIMEOUT 120)
 # Shipped but out of CI, because the firmware does not survive them (fly them by hand with
@@ -65,8 +71,6 @@ icam_fault_mission(faults_room_pilot_take_over TIMEOUT 120)
 #   8 s blind, and the SLAM does not find that offset when the scans return (map mean error
 #   0.33 m, mission not complete). Needs a braking safe state (open loop from the last
 #   velocity) or a SLAM relocalisation after a gap.
-# - faults_room_yaw_jump_large (80 deg): the heading prediction takes the vehicle's yaw jump
-#   and the heading locks 90 deg off (heading rms 87 deg, mission not complete).
 
 # The pty integration once under AddressSanitizer and UndefinedBehaviorSanitizer: a second
 # build of benchrig and icam-host only (build_sanitized.cmake, in build/sanitized), then
