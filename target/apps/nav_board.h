@@ -2,7 +2,8 @@
 // SLAM board, and nav::Autopilot (left-wall following → controllers → sticks) at 5 Hz. One
 // step(now) loop over its HAL, the same on a board and on the host.
 //
-// Safe states: no pose from the SLAM board for boardlink::kPoseTimeoutMs, or no vehicle state
+// Safe states: a Pose flagged not valid (the SLAM board's laser fault: hover at once), no
+// valid pose from the SLAM board for boardlink::kPoseTimeoutMs, or no vehicle state
 // for vehicle_timeout_ms → hover sticks (zero tilt, zero climb, zero turn), commands and
 // heartbeats go on (quad link README); the pilot overriding → nothing commanded, estimates
 // kept, bumpless resume when given back (both in nav::Autopilot).
