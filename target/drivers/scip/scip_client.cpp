@@ -18,6 +18,8 @@ constexpr uint8_t kMaxAttempts = 3;
 // being switched is not going to switch, and the connect starts over.
 constexpr uint8_t kMaxHandshakeRounds = 3;
 constexpr uint16_t kMaxRangeMm = 0xFFFFu;
+constexpr uint32_t kCharsPerValue = 3;  // MD: 3-character ranges
+constexpr uint32_t kLineChars = 64;     // data characters per block line (scip2.md "Framing")
 constexpr char kScip11Refusal = 'E';
 constexpr uint8_t kTm2Leave = 2;
 constexpr uint8_t kUnlimitedScans = 0;
@@ -42,6 +44,7 @@ ScipClient::ScipClient(const ScipClientParams& params, hal::Uart& uart, const ha
       clock_(clock),
       stamps_(params.stamp_jump_tolerance_ms),
       parser_(in_flight_, nullptr, kMaxValues) {
+  parser_.set_line_repair(params_.max_repaired_lines != 0);
   rate_control_ = has_bit_rate(params_.model) && params_.bit_rate_bps != 0;
   if (rate_control_) {
     if (uart_.set_bit_rate(params_.bit_rate_bps)) {
@@ -420,6 +423,9 @@ void ScipClient::on_fault(const scip::ReplyFault& fault, uint32_t now_ms) {
   skipping_ = false;
   const bool checksum = fault.error == ReplyError::kChecksum;
   if (phase_ == Phase::kStreaming) {
+    // A block whose echo matched is our stream, alive: damage on the line (noise, a byte
+    // lost) is not a stall, and restarting MD would only lose the next blocks too.
+    last_progress_ms_ = now_ms;
     if (checksum) {
       ++counters_.scans_dropped_checksum;
       last_fault_ = ScipFault::kChecksum;
@@ -564,6 +570,14 @@ void ScipClient::accept_scan(const scip::ScanResult& scan, uint32_t now_ms) {
     last_fault_ = ScipFault::kMalformed;
     return;
   }
+  // At least half of the block's lines must be the sensor's: a small scan with its one line
+  // repaired would be nothing but zeros.
+  const uint32_t lines = (uint32_t{geometry_.values} * kCharsPerValue + kLineChars - 1u) / kLineChars;
+  if (scan.repaired_lines > params_.max_repaired_lines || 2u * scan.repaired_lines > lines) {
+    ++counters_.scans_dropped_checksum;
+    last_fault_ = ScipFault::kChecksum;
+    return;
+  }
   for (size_t i = 0; i < scan.count; ++i) {
     if (scan.ranges_mm[i] > kMaxRangeMm) {
       ++counters_.scans_dropped_malformed;
@@ -585,6 +599,11 @@ void ScipClient::accept_scan(const scip::ScanResult& scan, uint32_t now_ms) {
     case StampUnwrapper::Verdict::kOk: break;
   }
   ++counters_.scans_good;
+  if (scan.repaired_lines != 0) {
+    ++counters_.scans_repaired;
+    counters_.lines_repaired += scan.repaired_lines;
+    last_fault_ = ScipFault::kChecksum;
+  }
   last_progress_ms_ = now_ms;
   recovering_ = false;
   if (stalled_) {
