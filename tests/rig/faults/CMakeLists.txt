@@ -75,10 +75,10 @@ icam_fault_mission(faults_room_pilot_take_over TIMEOUT 120)
 # The pty integration once under AddressSanitizer and UndefinedBehaviorSanitizer: a second
 # build of benchrig and icam-host only (build_sanitized.cmake, in build/sanitized), then
 # room.yaml's lap with both sanitized (run_sanitized.cmake). Not cheap: the sub-build is 165
-# compile steps, 10.7 min of CPU (14.5 min wall on the loaded 2-core dev box, no ccache), 3-5
-# times the rest of the suite, so it is opt-in: configure with -DICAM_SANITIZED_PTY=ON (a
-# nightly job, or CI when its time limit allows). The mission itself takes seconds.
-option(ICAM_SANITIZED_PTY "run one pty mission under ASan/UBSan (a second, sanitized build)" OFF)
+# compile steps, 10.7 min of CPU (14.5 min wall on the loaded 2-core dev box, no ccache), so a
+# CI run takes about twice as long with it; the issue asks for it in CI and the 90 min limit
+# allows it, so it is on. -DICAM_SANITIZED_PTY=OFF leaves it out of a quick local run.
+option(ICAM_SANITIZED_PTY "run one pty mission under ASan/UBSan (a second, sanitized build)" ON)
 if(ICAM_SANITIZED_PTY)
   set(san_dir ${CMAKE_BINARY_DIR}/sanitized)
   set(san_args -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DSAN_DIR=${san_dir}
