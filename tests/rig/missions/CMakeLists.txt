@@ -23,11 +23,14 @@ foreach(seed 11 12 13 14 15)
   icam_mission(exp1_seed${seed} exp1 SEED ${seed})
 endforeach()
 icam_mission(room room)
-# The paper's second experiment on its own seed and on four others.
+# The paper's second experiment on its own seed and on five others.
 icam_mission(exp2 exp2)
-foreach(seed 21 22 23 24)
+foreach(seed 21 22 23 24 25)
   icam_mission(exp2_seed${seed} exp2 SEED ${seed})
 endforeach()
+# Every optional part of the scenario format at once (pilot takeover, gust, noise, overrides,
+# faults on each wire): the mission only has to survive.
+icam_mission(room_pilot_faults room_pilot_faults)
 # office and hall are flown by hand for now (`benchrig run fixtures/scenarios/office.yaml`):
 # office completes but fails its map criteria (its doorways: the estimate drifts along the
 # corridor of doors), hall (URG-04LX, 4 m) hits a wall; see the missions issue's notes. They

@@ -184,7 +184,7 @@ TEST(Fixtures, TheFullFeatureScenarioCarriesEverything) {
   ASSERT_EQ(sc.pilot.size(), 1u);
   EXPECT_DOUBLE_EQ(sc.pilot[0].take_over_s, 40);
   EXPECT_DOUBLE_EQ(sc.pilot[0].give_back_s, 50);
-  ASSERT_EQ(sc.pilot[0].sticks.size(), 3u);
+  ASSERT_EQ(sc.pilot[0].sticks.size(), 5u);
   EXPECT_DOUBLE_EQ(sc.pilot[0].sticks[1].u_yaw, 0.3);
   EXPECT_DOUBLE_EQ(sc.pilot[0].sticks[1].u_x, 0.0);  // unspecified sticks are centred
   ASSERT_EQ(sc.disturbances.gusts.size(), 1u);
