@@ -86,14 +86,14 @@ TEST(ReadmeVectors, LockstepReadmeFramesDecode) {
 // Random bytes (with start bytes and valid headers sprinkled in, so the deeper states are
 // reached) into every receiver: nothing crashes, every byte is accounted for.
 template <typename Receiver, typename Handler>
-void fuzz(framing::LinkId link, uint32_t seed) {
+void fuzz(framing::LinkId link, uint8_t version, uint32_t seed) {
   std::mt19937 rng(seed);
   std::vector<uint8_t> bytes;
   for (int i = 0; i < 200000; ++i) {
     const uint32_t r = rng() % 64;
     if (r == 0) {
-      // A plausible header for this link: start bytes, link, version 1, source, seq, id, length.
-      for (uint8_t b : {uint8_t(0xA5), uint8_t(0x5A), uint8_t(link), uint8_t(1), uint8_t(rng()), uint8_t(rng()),
+      // A plausible header for this link: start bytes, link, its version, source, seq, id, length.
+      for (uint8_t b : {uint8_t(0xA5), uint8_t(0x5A), uint8_t(link), version, uint8_t(rng()), uint8_t(rng()),
                         uint8_t(rng() % 0x60), uint8_t(rng() % 48)})
         bytes.push_back(b);
     } else {
@@ -116,10 +116,10 @@ void fuzz(framing::LinkId link, uint32_t seed) {
 
 TEST(ReadmeVectors, RandomBytesIntoEveryReceiver) {
   for (uint32_t seed = 1; seed <= 3; ++seed) {
-    fuzz<quadlink::Receiver, QuadNull>(framing::LinkId::kQuadLink, seed);
-    fuzz<boardlink::Receiver, BoardNull>(framing::LinkId::kBoardLink, seed);
-    fuzz<telemetry::Receiver, TeleNull>(framing::LinkId::kTelemetry, seed);
-    fuzz<lockstep::Receiver, LockNull>(framing::LinkId::kLockstep, seed);
+    fuzz<quadlink::Receiver, QuadNull>(framing::LinkId::kQuadLink, quadlink::kVersion, seed);
+    fuzz<boardlink::Receiver, BoardNull>(framing::LinkId::kBoardLink, boardlink::kVersion, seed);
+    fuzz<telemetry::Receiver, TeleNull>(framing::LinkId::kTelemetry, telemetry::kVersion, seed);
+    fuzz<lockstep::Receiver, LockNull>(framing::LinkId::kLockstep, lockstep::kVersion, seed);
   }
 }
 
