@@ -88,8 +88,10 @@ if(ICAM_SANITIZED_PTY)
   endif()
   add_test(NAME faults.sanitized.build
            COMMAND ${CMAKE_COMMAND} ${san_args} -P ${CMAKE_CURRENT_SOURCE_DIR}/build_sanitized.cmake)
+  # RUN_SERIAL: the build keeps both cores busy for minutes, and the wall-clock tests that run
+  # beside it (the conformance suites time replies against 140 ms) would measure the load.
   set_tests_properties(faults.sanitized.build PROPERTIES LABELS "faults;sanitized"
-                       FIXTURES_SETUP sanitized_pty TIMEOUT 1800)
+                       FIXTURES_SETUP sanitized_pty TIMEOUT 1800 RUN_SERIAL TRUE)
   add_test(NAME faults.sanitized.room
            COMMAND ${CMAKE_COMMAND} -DSAN_DIR=${san_dir} -DSCENARIO=${fault_scenarios}/room.yaml
                    -DOUT=${CMAKE_BINARY_DIR}/fault_runs/sanitized_room -P ${CMAKE_CURRENT_SOURCE_DIR}/run_sanitized.cmake)
