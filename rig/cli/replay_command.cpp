@@ -42,6 +42,7 @@ Command add_replay_command(CLI::App& app) {
     std::optional<std::string> relations;
     std::string out;
     bool odometry = false;
+    bool heading_only = false;
     bool quiet = false;
     bool corrected = false;
     std::string spacing = "n-1";
@@ -59,8 +60,10 @@ Command add_replay_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", a->out, "run folder (default runs/<date-time>-replay-<log>/)");
   cmd->add_flag("--odometry", a->odometry,
-                "use the logged odometry's yaw change as the heading prediction (the position prior is "
-                "not possible through OrthoSlam's interface: see rig/replay/README.md)");
+                "use the logged odometry as the motion prior: its yaw change is the heading prediction, its "
+                "move (rotated by the heading) OrthoSlam's position prior");
+  cmd->add_flag("--odometry-heading-only", a->heading_only,
+                "with --odometry: the yaw change only, no position prior (the earlier --odometry)");
   cmd->add_flag("--quiet", a->quiet, "no summary on stdout");
   cmd->add_option("--beam-spacing", a->spacing,
                   "n-1: beam i at -90 + i*180/(n-1) deg (the from-bag files, default); n: 180/n (classic CARMEN readers)")
@@ -94,6 +97,11 @@ Command add_replay_command(CLI::App& app) {
               }
             }
             o.use_odometry = a->odometry;
+            if (a->heading_only && !a->odometry) {
+              std::cerr << "benchrig replay: --odometry-heading-only needs --odometry\n";
+              return kBadInput;
+            }
+            o.odometry_position_prior = !a->heading_only;
             o.spacing = a->spacing == "n" ? rig::replay::BeamSpacing::kClassicCarmen
                                           : rig::replay::BeamSpacing::kFullSpan;
             if (a->scan_period_ms) o.forced_scan_period_s = *a->scan_period_ms / 1000.0;

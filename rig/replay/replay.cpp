@@ -25,6 +25,20 @@ bool clock_usable(const CarmenLog& log, double max_step_s) {
   return true;
 }
 
+// The odometry's move from `from` to `to` as a displacement in the SLAM's world frame: the
+// move in the robot's frame at `from` (odometry frames drift, the robot's own does not)
+// rotated by the SLAM's heading at that scan.
+icam::slam::MotionPrior odometry_prior(const LogPose& from, const LogPose& to, float world_yaw_rad) {
+  const double dx = to.x_m - from.x_m;
+  const double dy = to.y_m - from.y_m;
+  const double c0 = std::cos(from.theta_rad), s0 = std::sin(from.theta_rad);
+  const double fwd_m = c0 * dx + s0 * dy;    // along the robot's x at `from`
+  const double left_m = -s0 * dx + c0 * dy;  // along its y
+  const double c = std::cos(world_yaw_rad), s = std::sin(world_yaw_rad);
+  return icam::slam::MotionPrior{static_cast<float>(c * fwd_m - s * left_m),
+                                 static_cast<float>(s * fwd_m + c * left_m)};
+}
+
 struct ScanBuffer {
   std::vector<uint16_t> range_mm;
   icam::slam::Scan scan;
@@ -76,7 +90,7 @@ const ParamEntry kParams[] = {
     ICAM_SLAM_F(mode_window_m), ICAM_SLAM_F(min_support_m), ICAM_SLAM_F(velocity_gain),
     ICAM_SLAM_F(map_merge_offset_m), ICAM_SLAM_F(map_merge_gap_m), ICAM_SLAM_F(max_beam_offset_error_m),
     ICAM_SLAM_DEG("breakpoint_incidence_deg", breakpoint_incidence_rad), ICAM_SLAM_DEG("min_incidence_deg", min_incidence_rad),
-    ICAM_SLAM_F(end_weight_m),
+    ICAM_SLAM_F(end_weight_m), ICAM_SLAM_F(motion_prior_error_per_m),
     ICAM_HEAD_F(fit_radius_m), ICAM_HEAD_F(surface_gap_m), ICAM_HEAD_F(fit_min_linearity),
     ICAM_HEAD_F(min_support), ICAM_HEAD_F(min_quality),
     ICAM_HEAD_DEG("max_yaw_change_deg", max_yaw_change_rad), ICAM_HEAD_DEG("track_window_deg", track_window_rad),
@@ -219,7 +233,13 @@ ReplayResult replay_offline(const CarmenLog& log, const ReplayOptions& o) {
       yaw_rate_radps *= o.heading_rate_decay;
     const bool update_map = now_s - last_map_s >= o.map_period_s;
     if (update_map) last_map_s = now_s;
-    const icam::slam::StepResult s = slam->step(buf.scan, h.yaw_rad, buf.scan.stamp_ms, update_map);
+    icam::slam::StepResult s;
+    if (o.use_odometry && o.odometry_position_prior && i > r.start_scan) {
+      const icam::slam::MotionPrior prior = odometry_prior(log.scans[i - 1].odom, m.odom, yaw_before);
+      s = slam->step(buf.scan, h.yaw_rad, buf.scan.stamp_ms, update_map, prior);
+    } else {
+      s = slam->step(buf.scan, h.yaw_rad, buf.scan.stamp_ms, update_map);
+    }
     const double us =
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - step_start).count();
     r.step_us_max = std::max(r.step_us_max, us);

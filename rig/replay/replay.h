@@ -11,8 +11,9 @@
 //   frame (the first scan's frame rotated onto the building's axes), every later scan is
 //   tracked from the previous heading. With use_odometry the heading estimator's prediction
 //   is the previous heading plus the logged odometry's yaw change since the last scan (its
-//   documented "prediction" input). The position prediction stays the SLAM's own
-//   constant-velocity one: OrthoSlam::step takes no external motion prior (README, "Missing").
+//   documented "prediction" input), and the odometry's move since the last scan, rotated into
+//   the SLAM's world frame by the heading, is OrthoSlam::step's motion prior (both axes
+//   predicted by it; an axis the scan does not measure keeps it).
 // - Clock: the scans' ipc_timestamp, relative to the first scan. A log whose clock runs
 //   backwards or jumps (the Radish corrected logs: 4.29497e+09 after four scans) is replayed on
 //   a nominal period instead, and the report says so.
@@ -42,7 +43,11 @@ struct ReplayOptions {
   double fov_rad = M_PI;          // the scanner's field of view [rad] (SICK LMS: 180°)
   double no_return_m = 49.9;      // ranges at or beyond are "no return" [m], 1 .. 80
   double min_range_m = 0.02;      // ranges below are error codes [m]
-  bool use_odometry = false;      // odometry yaw change as the heading prediction
+  // The logged odometry as the motion prior: its yaw change is the heading estimator's
+  // prediction, and (odometry_position_prior) its move, rotated into the SLAM's world frame
+  // by the heading, is OrthoSlam::step's motion prior (MotionPrior).
+  bool use_odometry = false;
+  bool odometry_position_prior = true;  // false: the heading prior only (the earlier --odometry)
   // Without odometry the heading prediction is the previous heading plus a yaw rate learnt
   // from the scans' own headings (the rig-side stand-in for the UAV's gyro-free constant-rate
   // prediction): a wheeled robot turning on the spot at 40°/s moves 8° per scan, and scans in

@@ -116,6 +116,7 @@ Json replay_report_json(const ReplayRun& run) {
   j["relations"] = run.relations_file ? Json(*run.relations_file) : Json(nullptr);
   j["mode"] = "offline";
   j["odometry"] = o.use_odometry;
+  j["odometry_position_prior"] = o.use_odometry && o.odometry_position_prior;
   j["started"] = r.started;
   j["metrics"] = metrics;
   if (run.reference) {
@@ -201,7 +202,9 @@ void write_replay_outputs(const std::filesystem::path& folder, const ReplayRun& 
   rig::report::MapSvgOptions svg;
   svg.pixels_per_m = 20.0;
   svg.title = "replay " + std::filesystem::path(run.log_file).filename().string() +
-              (run.options.use_odometry ? " (odometry heading prior)" : " (no odometry)");
+              (!run.options.use_odometry                 ? " (no odometry)"
+               : run.options.odometry_position_prior ? " (odometry prior)"
+                                                     : " (odometry heading prior)");
   if (run.score && run.score->trans_error_mean_m)
     svg.caption.push_back("relations: trans " + num(*run.score->trans_error_mean_m) + " +- " +
                           num(*run.score->trans_error_std_m) + " m, rot " +

@@ -31,6 +31,16 @@ void OrthoSlam::reset(Pose2 start) {
 }
 
 StepResult OrthoSlam::step(const Scan& scan, float yaw_rad, uint32_t now_ms, bool update_map) {
+  return run_step(scan, yaw_rad, now_ms, update_map, nullptr);
+}
+
+StepResult OrthoSlam::step(const Scan& scan, float yaw_rad, uint32_t now_ms, bool update_map,
+                           const MotionPrior& prior) {
+  return run_step(scan, yaw_rad, now_ms, update_map, &prior);
+}
+
+StepResult OrthoSlam::run_step(const Scan& scan, float yaw_rad, uint32_t now_ms, bool update_map,
+                               const MotionPrior* prior) {
   StepResult r;
 
   // The first scan after reset() is taken at the given start pose: both axes are known.
@@ -64,31 +74,42 @@ StepResult OrthoSlam::step(const Scan& scan, float yaw_rad, uint32_t now_ms, boo
   r.lines_off_axis = of.off_axis;
   r.scratch_full = pre.truncated || cl.full || sm.full || sm.stack_exhausted;
 
-  // 6. Prediction, then one measurement per axis against the whole map.
+  // 6. Prediction, then one measurement per axis against the whole map. With a motion
+  // prior the prediction is the prior on both axes and the search is centred on it (the
+  // prior's own error bounds it); without one it is the internal prediction and the search
+  // is centred on the last pose (the vehicle's speed bounds it).
+  const bool prior_finite = prior != nullptr && isfinite(prior->dx_m) && isfinite(prior->dy_m);
+  const bool use_prior = prior_finite && !first_step;
+  r.prior_used = use_prior;
+  r.prior_rejected = prior != nullptr && !prior_finite;
   Pose2 predicted = pose_;
-  if (params_.prediction == Prediction::kConstantVelocity) {
+  if (use_prior) {
+    predicted.x_m += prior->dx_m;
+    predicted.y_m += prior->dy_m;
+  } else if (params_.prediction == Prediction::kConstantVelocity) {
     predicted.x_m += vx_mps_ * dt_s;
     predicted.y_m += vy_mps_ * dt_s;
   }
-  const float bound_m = params_.max_speed_mps * dt_s + params_.match_margin_m;
-  auto axis_bound = [&](float unmeasured_s) {
-    const float b = bound_m + params_.unmeasured_growth_mps * (unmeasured_s + dt_s);
+  auto axis_bound = [&](float unmeasured_s, float prior_move_m) {
+    const float own_m = use_prior ? params_.motion_prior_error_per_m * fabsf(prior_move_m)
+                                  : params_.max_speed_mps * dt_s;
+    const float b = own_m + params_.match_margin_m + params_.unmeasured_growth_mps * (unmeasured_s + dt_s);
     return b > params_.max_search_m ? params_.max_search_m : b;
   };
 
   AxisQuery qy;  // lines parallel to x measure y
   qy.line_axis = Axis::kX;
-  qy.last_across_m = pose_.y_m;
+  qy.last_across_m = use_prior ? predicted.y_m : pose_.y_m;
   qy.predicted_across_m = predicted.y_m;
   qy.predicted_along_m = predicted.x_m;
-  qy.bound_m = axis_bound(unmeasured_y_s_);
+  qy.bound_m = axis_bound(unmeasured_y_s_, use_prior ? prior->dy_m : 0.0f);
   const AxisEstimate ey = estimate_axis(qy, ortho_, map_.data(), map_.size(), params_, candidates_);
   AxisQuery qx;  // lines parallel to y measure x
   qx.line_axis = Axis::kY;
-  qx.last_across_m = pose_.x_m;
+  qx.last_across_m = use_prior ? predicted.x_m : pose_.x_m;
   qx.predicted_across_m = predicted.x_m;
   qx.predicted_along_m = predicted.y_m;
-  qx.bound_m = axis_bound(unmeasured_x_s_);
+  qx.bound_m = axis_bound(unmeasured_x_s_, use_prior ? prior->dx_m : 0.0f);
   const AxisEstimate ex = estimate_axis(qx, ortho_, map_.data(), map_.size(), params_, candidates_);
   r.scratch_full = r.scratch_full || ex.candidates_full || ey.candidates_full;
 
@@ -102,10 +123,12 @@ StepResult OrthoSlam::step(const Scan& scan, float yaw_rad, uint32_t now_ms, boo
     const float g = params_.velocity_gain;
     const float vmax = params_.max_speed_mps;
     // A fix by wall ends alone moves the pose but does not teach the velocity.
-    if (ex.constrained && !ex.ends_only) {
+    // With a prior an unmeasured axis moved by the prior, which teaches it too (a later
+    // step without a prior goes on from there).
+    if ((ex.constrained && !ex.ends_only) || (use_prior && !ex.constrained)) {
       vx_mps_ = clamp_speed(vx_mps_ + g * ((next.x_m - pose_.x_m) / dt_s - vx_mps_), vmax);
     }
-    if (ey.constrained && !ey.ends_only) {
+    if ((ey.constrained && !ey.ends_only) || (use_prior && !ey.constrained)) {
       vy_mps_ = clamp_speed(vy_mps_ + g * ((next.y_m - pose_.y_m) / dt_s - vy_mps_), vmax);
     }
   }

@@ -22,6 +22,17 @@
 
 namespace icam::slam {
 
+// A motion prior from another sensor (a wheeled robot's odometry; on the UAV it would be the
+// vehicle's own velocity estimate times dt): the displacement since the last step in the
+// SLAM's world frame (the sensor's own change rotated by the heading). It replaces the
+// internal prediction (constant velocity or zero motion) on both axes, centres the search
+// (motion_prior_error_per_m bounds how wrong it may be), and is the position of an axis the
+// scan does not measure.
+struct MotionPrior {
+  float dx_m = 0.0f;
+  float dy_m = 0.0f;
+};
+
 struct StepResult {
   Pose2 pose;
   // Counts of the stages.
@@ -55,6 +66,10 @@ struct StepResult {
   // A stage hit its capacity (scan truncated, clusters, lines, candidates or split stack);
   // the step still ran on what fitted.
   bool scratch_full = false;
+  // The step was given a motion prior (and it was finite: a non-finite one is ignored and
+  // the internal prediction used, prior_rejected).
+  bool prior_used = false;
+  bool prior_rejected = false;
 };
 
 class OrthoSlam {
@@ -65,6 +80,10 @@ class OrthoSlam {
   void reset(Pose2 start);
   // One scan taken at yaw_rad (the heading estimator's output, world frame).
   StepResult step(const Scan& scan, float yaw_rad, uint32_t now_ms, bool update_map);
+  // The same with a motion prior since the last step (MotionPrior). The first step after
+  // reset() is at the start pose and ignores it.
+  StepResult step(const Scan& scan, float yaw_rad, uint32_t now_ms, bool update_map,
+                  const MotionPrior& prior);
 
   const Pose2& pose() const { return pose_; }
   // Velocity estimate [m/s] (the constant-velocity prediction uses it).
@@ -76,6 +95,10 @@ class OrthoSlam {
   const OrthoLines& scan_lines() const { return ortho_; }
 
  private:
+  // Both step()s: prior null is the internal prediction.
+  StepResult run_step(const Scan& scan, float yaw_rad, uint32_t now_ms, bool update_map,
+                      const MotionPrior* prior);
+
   SlamParams params_;
   Pose2 pose_;
   float vx_mps_ = 0.0f;

@@ -52,6 +52,7 @@ ParamIssue check(const SlamParams& p) {
   if (p.prediction != Prediction::kZeroMotion && p.prediction != Prediction::kConstantVelocity) {
     return {ParamError::kOutOfRange, "slam.prediction"};
   }
+  ICAM_RETURN_IF_BAD(check_range(p.motion_prior_error_per_m, 0.0f, 1.0f, "slam.motion_prior_error_per_m"));
   ICAM_RETURN_IF_BAD(check_range(p.velocity_gain, 0.0f, 1.0f, "slam.velocity_gain"));
   ICAM_RETURN_IF_BAD(check_range(p.max_step_dt_s, 0.2f, 10.0f, "slam.max_step_dt_s"));
   ICAM_RETURN_IF_BAD(check_range(p.map_merge_offset_m, 0.02f, 0.3f, "slam.map_merge_offset_m"));

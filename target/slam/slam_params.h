@@ -138,6 +138,13 @@ struct SlamParams {
   float end_merge_m = 0.15f;
   // Prediction of an axis without measurement.
   Prediction prediction = Prediction::kConstantVelocity;
+  // A motion prior (OrthoSlam::step with a MotionPrior, e.g. a wheeled robot's odometry)
+  // may be wrong by this share of its displacement on each axis, 0 .. 1: with a prior the
+  // search of an axis is centred on the prior's prediction and spans match_margin_m plus
+  // this share of the prior's move along the axis (plus the unmeasured growth), instead of
+  // max_speed_mps * dt around the last pose. Wheel odometry slips by a few per cent; 0.2
+  // leaves room for a turn on the spot whose heading is a little off.
+  float motion_prior_error_per_m = 0.20f;
   // Low-pass gain of the velocity estimate per step, 0 .. 1 (1 = last step only).
   float velocity_gain = 0.5f;
   // Time steps longer than this count as this long [s], 0.2 .. 10: a pause (or a clock
