@@ -127,8 +127,8 @@ Command add_replay_command(CLI::App& app) {
                 std::cout << "  relations: " << s.covered << " of " << s.relations << " covered";
                 if (s.trans_error_mean_m)
                   std::cout << ", trans error " << fixed(*s.trans_error_mean_m, 3) << " +- "
-                            << fixed(*s.trans_error_std_m, 3) << " m, rot error " << fixed(*s.rot_error_mean_deg, 2)
-                            << " deg";
+                            << fixed(*s.trans_error_std_m, 3) << " m (median " << fixed(*s.trans_error_median_m, 3)
+                            << " m), rot error " << fixed(*s.rot_error_mean_deg, 2) << " deg";
                 std::cout << "\n";
               }
               if (run.reference)

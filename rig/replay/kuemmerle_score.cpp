@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace rig::replay {
 namespace {
@@ -63,6 +64,14 @@ Score score_relations(const std::vector<TimedPose>& poses, const std::vector<Rel
   s.trans_error_max_m = mx;
   s.rot_error_mean_deg = mr * kDegPerRad;
   s.rot_error_std_deg = std::sqrt(std::max(0.0, sr2 / n - mr * mr)) * kDegPerRad;
+  // The median (mean of the two middle values for an even count): the mean is dominated by
+  // a few long relations after a heading slip, the median says how the typical one fares.
+  std::vector<double> trans;
+  trans.reserve(s.errors.size());
+  for (const RelationError& e : s.errors) trans.push_back(e.trans_m);
+  std::sort(trans.begin(), trans.end());
+  const std::size_t mid = trans.size() / 2;
+  s.trans_error_median_m = trans.size() % 2 == 1 ? trans[mid] : 0.5 * (trans[mid - 1] + trans[mid]);
   return s;
 }
 

@@ -41,6 +41,7 @@ struct Score {
   std::optional<double> trans_error_mean_m;
   std::optional<double> trans_error_std_m;  // population standard deviation
   std::optional<double> trans_error_max_m;
+  std::optional<double> trans_error_median_m;
   std::optional<double> rot_error_mean_deg;
   std::optional<double> rot_error_std_deg;
   std::vector<RelationError> errors;  // one per covered relation, in relation order

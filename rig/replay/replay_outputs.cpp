@@ -88,6 +88,7 @@ Json replay_report_json(const ReplayRun& run) {
   metrics["rot_error_mean_deg"] = s ? opt(s->rot_error_mean_deg) : Json(nullptr);
   metrics["relations_covered"] = s ? Json(s->relations_covered) : Json(nullptr);
   metrics["trans_error_max_m"] = s ? opt(s->trans_error_max_m) : Json(nullptr);
+  metrics["trans_error_median_m"] = s ? opt(s->trans_error_median_m) : Json(nullptr);
   metrics["rot_error_std_deg"] = s ? opt(s->rot_error_std_deg) : Json(nullptr);
   metrics["relations"] = s ? Json(s->relations) : Json(nullptr);
   metrics["relations_scored"] = s ? Json(s->covered) : Json(nullptr);

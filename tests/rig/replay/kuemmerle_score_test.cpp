@@ -55,6 +55,12 @@ TEST(KuemmerleScore, KnownOffsetsGiveTheirErrors) {
   // Population std of {0.5, 0, 0.3}: mean 0.26667, variance (0.05444+0.07111+0.00111)/3.
   EXPECT_NEAR(*s.trans_error_std_m, std::sqrt((0.5 * 0.5 + 0.3 * 0.3) / 3.0 - std::pow(0.8 / 3.0, 2)), 1e-12);
   EXPECT_NEAR(*s.rot_error_mean_deg, 10.0 / 3.0, 1e-9);
+  // Median of {0.5, 0, 0.3}: the middle one.
+  EXPECT_NEAR(*s.trans_error_median_m, 0.3, 1e-12);
+  // With a fourth relation of 0.1 m ({0, 0.1, 0.3, 0.5}): the mean of the two middle ones.
+  std::vector<Relation> four = rels;
+  four.push_back(rel(1.0, 2.0, 2.1, 0.0, 0.0));
+  EXPECT_NEAR(*score_relations(poses, four).trans_error_median_m, 0.2, 1e-12);
 }
 
 TEST(KuemmerleScore, RotationalErrorWrapsAroundPi) {

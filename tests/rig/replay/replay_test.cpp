@@ -23,8 +23,14 @@ const std::string kDir = std::string(ICAM_SHARED_DIR) + "/datasets/kuemmerle2009
 // Measured (README) + margin.
 constexpr double kAcesTransMax_m = 1.25;  // measured 1.157
 constexpr double kAcesRotMax_deg = 4.0;  // measured 3.70
-constexpr double kAcesOdoTransMax_m = 0.47;  // measured 0.429
-constexpr double kAcesOdoRotMax_deg = 0.9;  // measured 0.83
+constexpr double kAcesOdoHeadingTransMax_m = 0.47;  // heading prior only: measured 0.429
+constexpr double kAcesOdoRotMax_deg = 0.9;  // measured 0.83 (heading prior, with or without position prior)
+constexpr double kAcesOdoTransMax_m = 0.12;  // heading + position prior: measured 0.108
+constexpr double kAcesOdoMedianMax_m = 0.045;  // measured 0.037
+// MIT CSAIL with the odometry prior: the mean is dominated by the relations spanning a
+// heading flip (rot 15.5°), the median is what the position prior fixed (0.177 -> 0.038 m).
+constexpr double kCsailOdoTransMax_m = 5.0;  // measured 4.591
+constexpr double kCsailOdoMedianMax_m = 0.045;  // measured 0.038
 
 TEST(ReplayAces, WithoutOdometryStaysAtOrBelowTheMeasuredError) {
   const ReplayRun run = run_replay(kDir + "aces.from-bag.clf.gz", kDir + "aces.relations", real_log_options(), false);
@@ -43,14 +49,40 @@ TEST(ReplayAces, WithoutOdometryStaysAtOrBelowTheMeasuredError) {
   EXPECT_LE(*run.score->rot_error_mean_deg, kAcesRotMax_deg);
 }
 
-TEST(ReplayAces, WithOdometryHeadingPriorStaysAtOrBelowTheMeasuredError) {
+TEST(ReplayAces, WithOdometryHeadingPriorOnlyStaysAtOrBelowTheMeasuredError) {
   ReplayOptions o = real_log_options();
   o.use_odometry = true;
+  o.odometry_position_prior = false;
+  const ReplayRun run = run_replay(kDir + "aces.from-bag.clf.gz", kDir + "aces.relations", o, false);
+  ASSERT_TRUE(run.score && run.score->trans_error_mean_m);
+  EXPECT_DOUBLE_EQ(run.score->relations_covered, 1.0);
+  EXPECT_LE(*run.score->trans_error_mean_m, kAcesOdoHeadingTransMax_m);
+  EXPECT_LE(*run.score->rot_error_mean_deg, kAcesOdoRotMax_deg);
+}
+
+TEST(ReplayAces, WithOdometryPositionPriorStaysAtOrBelowTheMeasuredError) {
+  ReplayOptions o = real_log_options();
+  o.use_odometry = true;
+  ASSERT_TRUE(o.odometry_position_prior);  // what --odometry does
   const ReplayRun run = run_replay(kDir + "aces.from-bag.clf.gz", kDir + "aces.relations", o, false);
   ASSERT_TRUE(run.score && run.score->trans_error_mean_m);
   EXPECT_DOUBLE_EQ(run.score->relations_covered, 1.0);
   EXPECT_LE(*run.score->trans_error_mean_m, kAcesOdoTransMax_m);
+  EXPECT_LE(*run.score->trans_error_median_m, kAcesOdoMedianMax_m);
   EXPECT_LE(*run.score->rot_error_mean_deg, kAcesOdoRotMax_deg);
+}
+
+TEST(ReplayCsail, WithOdometryPositionPriorStaysAtOrBelowTheMeasuredError) {
+  ReplayOptions o = real_log_options();
+  o.use_odometry = true;
+  const ReplayRun run = run_replay(kDir + "mit-csail.clf.gz", kDir + "mit-csail.relations", o, false);
+  EXPECT_TRUE(run.log.errors.empty());
+  EXPECT_EQ(run.result.slam_steps, 1988u);
+  ASSERT_TRUE(run.score && run.score->trans_error_mean_m);
+  EXPECT_EQ(run.score->relations, 1172u);
+  EXPECT_DOUBLE_EQ(run.score->relations_covered, 1.0);
+  EXPECT_LE(*run.score->trans_error_mean_m, kCsailOdoTransMax_m);
+  EXPECT_LE(*run.score->trans_error_median_m, kCsailOdoMedianMax_m);
 }
 
 TEST(ReplayAces, WritesTheReportWithTheContractedMetrics) {
@@ -65,6 +97,8 @@ TEST(ReplayAces, WritesTheReportWithTheContractedMetrics) {
   EXPECT_DOUBLE_EQ(m.at("trans_error_std_m").get<double>(), *run.score->trans_error_std_m);
   EXPECT_DOUBLE_EQ(m.at("rot_error_mean_deg").get<double>(), *run.score->rot_error_mean_deg);
   EXPECT_DOUBLE_EQ(m.at("relations_covered").get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(m.at("trans_error_median_m").get<double>(), *run.score->trans_error_median_m);
+  EXPECT_FALSE(j.at("odometry_position_prior").get<bool>());
   EXPECT_EQ(m.at("scans").get<int>(), 7374);
   EXPECT_EQ(m.at("slam_steps").get<int>(), 7374);
   EXPECT_EQ(m.at("map_lines").get<std::size_t>(), run.result.map.size());
