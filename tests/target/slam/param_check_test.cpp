@@ -32,6 +32,10 @@ TEST(SlamParamCheck, BadValuesAreNamed) {
   s = {};
   s.prediction = static_cast<slam::Prediction>(7);
   EXPECT_EQ(std::string(slam::check(s).field), "slam.prediction");
+  s = {};
+  s.motion_prior_error_per_m = 1.5f;  // a prior wrong by more than its own move
+  EXPECT_EQ(slam::check(s).error, slam::ParamError::kOutOfRange);
+  EXPECT_EQ(std::string(slam::check(s).field), "slam.motion_prior_error_per_m");
 
   heading::HeadingParams h;
   h.min_quality = 1.5f;
