@@ -88,6 +88,7 @@ Json replay_report_json(const ReplayRun& run) {
   metrics["rot_error_mean_deg"] = s ? opt(s->rot_error_mean_deg) : Json(nullptr);
   metrics["relations_covered"] = s ? Json(s->relations_covered) : Json(nullptr);
   metrics["trans_error_max_m"] = s ? opt(s->trans_error_max_m) : Json(nullptr);
+  metrics["trans_error_median_m"] = s ? opt(s->trans_error_median_m) : Json(nullptr);
   metrics["rot_error_std_deg"] = s ? opt(s->rot_error_std_deg) : Json(nullptr);
   metrics["relations"] = s ? Json(s->relations) : Json(nullptr);
   metrics["relations_scored"] = s ? Json(s->covered) : Json(nullptr);
@@ -116,6 +117,7 @@ Json replay_report_json(const ReplayRun& run) {
   j["relations"] = run.relations_file ? Json(*run.relations_file) : Json(nullptr);
   j["mode"] = "offline";
   j["odometry"] = o.use_odometry;
+  j["odometry_position_prior"] = o.use_odometry && o.odometry_position_prior;
   j["started"] = r.started;
   j["metrics"] = metrics;
   if (run.reference) {
@@ -201,7 +203,9 @@ void write_replay_outputs(const std::filesystem::path& folder, const ReplayRun& 
   rig::report::MapSvgOptions svg;
   svg.pixels_per_m = 20.0;
   svg.title = "replay " + std::filesystem::path(run.log_file).filename().string() +
-              (run.options.use_odometry ? " (odometry heading prior)" : " (no odometry)");
+              (!run.options.use_odometry                 ? " (no odometry)"
+               : run.options.odometry_position_prior ? " (odometry prior)"
+                                                     : " (odometry heading prior)");
   if (run.score && run.score->trans_error_mean_m)
     svg.caption.push_back("relations: trans " + num(*run.score->trans_error_mean_m) + " +- " +
                           num(*run.score->trans_error_std_m) + " m, rot " +
