@@ -82,8 +82,8 @@ BENCHMARK(BM_SlamLoop)->Iterations(20)->Unit(benchmark::kMillisecond);
 // scan; the SLAM restarts at the loop's end).
 void BM_OrthoSlamStepMean(benchmark::State& state) {
   const std::vector<icam::bench::LoopScan> loop = icam::bench::make_exp1_loop();
-  auto heading = std::make_unique<icam::heading::HeadingEstimator>();
-  auto slam = std::make_unique<icam::slam::OrthoSlam>();
+  auto heading = std::make_unique<icam::heading::StandaloneHeadingEstimator<>>();
+  auto slam = std::make_unique<icam::slam::StandaloneOrthoSlam<>>();
   std::vector<float> yaw(loop.size());
   heading->reset(0.0f);
   for (size_t k = 0; k < loop.size(); ++k) yaw[k] = heading->update(loop[k].scan).yaw_rad;

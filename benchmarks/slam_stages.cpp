@@ -17,7 +17,10 @@ const char* stage_name(Stage s) {
   return "?";
 }
 
-StageRunner::StageRunner() { reset(); }
+StageRunner::StageRunner()
+    : heading_(scan_scratch_.scratch()), slam_(scan_scratch_.scratch().points) {
+  reset();
+}
 
 void StageRunner::reset() {
   heading_.reset(0.0f);

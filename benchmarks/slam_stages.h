@@ -43,11 +43,14 @@ class StageRunner {
   const slam::StepResult& last() const { return last_; }
 
  private:
+  // One scan buffer used in turn by the heading and the SLAM, as on the board (full
+  // resolution here: the lap's 271 values fit either way).
+  heading::HeadingStorage<slam::kFullScanPoints> scan_scratch_;
   heading::HeadingEstimator heading_;
   slam::OrthoSlam slam_;
   slam::SlamParams params_;
   // The mirror's scratch (same capacities as OrthoSlam's).
-  slam::ScanPoints points_;
+  slam::OwnedScanPoints<> points_;
   slam::Clusters clusters_;
   slam::ScanLines lines_;
   slam::OrthoLines ortho_;

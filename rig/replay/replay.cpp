@@ -32,7 +32,7 @@ struct ScanBuffer {
 
 void convert(const LaserMessage& m, const ReplayOptions& o, ScanBuffer& b, ReplayResult& r) {
   const std::size_t n = m.ranges_m.size();
-  const std::size_t kept = std::min<std::size_t>(n, icam::slam::kMaxScanPoints);
+  const std::size_t kept = std::min<std::size_t>(n, icam::slam::kFullScanPoints);  // the estimators' own capacity
   if (kept < n) ++r.scans_truncated;
   b.range_mm.resize(kept);
   for (std::size_t i = 0; i < kept; ++i) {
@@ -169,9 +169,9 @@ ReplayResult replay_offline(const CarmenLog& log, const ReplayOptions& o) {
   };
 
   // Heap: the firmware objects are sized for the board's static RAM (tens of kB each).
-  auto initial = std::make_unique<icam::heading::HeadingEstimator>(o.initial_heading);
-  auto heading = std::make_unique<icam::heading::HeadingEstimator>(o.heading);
-  auto slam = std::make_unique<icam::slam::OrthoSlam>(o.slam);
+  auto initial = std::make_unique<icam::heading::StandaloneHeadingEstimator<>>(o.initial_heading);
+  auto heading = std::make_unique<icam::heading::StandaloneHeadingEstimator<>>(o.heading);
+  auto slam = std::make_unique<icam::slam::StandaloneOrthoSlam<>>(o.slam);
   ScanBuffer buf;
 
   // The start: the first scan whose walls give the building's axes.

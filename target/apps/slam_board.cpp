@@ -77,8 +77,8 @@ SlamBoard::SlamBoard(const SlamBoardParams& params, hal::Uart& laser, hal::Uart&
       clock_(clock),
       laser_(laser_params(params), laser, clock),
       scan_health_(params.scan_health),
-      heading_(params.heading),
-      slam_(params.slam),
+      heading_(scan_scratch_.scratch(), params.heading),
+      slam_(scan_scratch_.scratch().points, params.slam),
       wall_sensor_(params.walls),
       board_rx_(static_cast<boardlink::Handler&>(*this)),
       board_tx_(board_link, clock, boardlink::make_encoder(boardlink::kSourceSlamBoard), kBoardLinkIdleMs),
@@ -196,17 +196,20 @@ void SlamBoard::process_scan(uint32_t now_ms) {
   }
 
   // Walls in the body frame, turned so that they are measured across the corridor axis.
+  // The points go into the scan scratch, which the heading and the SLAM are done with.
+  nav::ScanPoint* body = body_points();
+  const uint16_t count = view.count < kScanCapacity ? view.count : kScanCapacity;
   uint16_t n = 0;
-  for (uint16_t i = 0; i < view.count; ++i) {
+  for (uint16_t i = 0; i < count; ++i) {
     if (!slam::scan_value_valid(scan, i)) continue;
     const float a = view.first_angle_rad + view.step_angle_rad * static_cast<float>(i);
     const float r = static_cast<float>(view.ranges_mm[i]) * 0.001f;
-    body_points_[n].x_m = r * cosf(a);
-    body_points_[n].y_m = r * sinf(a);
+    body[n].x_m = r * cosf(a);
+    body[n].y_m = r * sinf(a);
     ++n;
   }
   const float axis_rad = kQuarterTurnRad * roundf(yaw_rad / kQuarterTurnRad);
-  const nav::WallReport walls = wall_sensor_.sense(body_points_, n, yaw_rad - axis_rad);
+  const nav::WallReport walls = wall_sensor_.sense(body, n, yaw_rad - axis_rad);
 
   const slam::Pose2& pose = slam_.pose();
   boardlink::Pose bp;
@@ -274,10 +277,11 @@ telemetry::MapLineData SlamBoard::to_wire(const slam::MapLine& line) {
 
 void SlamBoard::publish_map() {
   // The publisher compares with what it sent before and sends the differences (or, when
-  // they do not fit on the line now, a snapshot later), then the map checksum.
+  // they do not fit on the line now, a snapshot later), then the map checksum. It reads the
+  // map line by line in its wire form: no copy of the map here.
   const slam::LineMap& map = slam_.map();
-  for (uint16_t i = 0; i < map.size(); ++i) wire_lines_[i] = to_wire(map[i]);
-  map_publisher_.publish(wire_lines_, map.size(), telemetry_.port());
+  map_publisher_.publish_from([&map](size_t i) { return to_wire(map[static_cast<uint16_t>(i)]); },
+                         map.size(), telemetry_.port());
 }
 
 void SlamBoard::send_periodic(uint32_t now_ms) {

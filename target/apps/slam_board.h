@@ -24,6 +24,16 @@
 
 namespace icam::apps {
 
+// Values of one scan the board can hold (compile time: it sizes the board's RAM). The board
+// asks the UTM-30LX for 271 values (steps 0..1080 at cluster 4, 1 deg) and would ask the
+// URG-04LX for at most 681 (steps 44..725 at cluster 1); 768 covers both. A laser
+// configured for more values fails at connection (ScipClient kFailedGeometry, the driver's
+// capacity is this one), and a longer scan handed to the modules is truncated and reported,
+// never overrun.
+constexpr uint16_t kScanCapacity = 768;
+static_assert(drivers::ScipClient::kMaxValues <= kScanCapacity,
+              "the scan scratch holds every value the driver can deliver");
+
 // The board's parameter table. Each module keeps its own table; this one only says how
 // they are combined.
 struct SlamBoardParams {
@@ -82,11 +92,18 @@ class SlamBoard final : private boardlink::Handler {
   void publish_map();
   void send_periodic(uint32_t now_ms);
   static telemetry::MapLineData to_wire(const slam::MapLine& line);
+  // The scan scratch's points as the wall sensor's body-frame points (the same type).
+  nav::ScanPoint* body_points() { return scan_scratch_.points; }
 
   SlamBoardParams params_;
   hal::Uart& board_uart_;
   hal::Uart& telemetry_uart_;
   const hal::Clock& clock_;
+  // One scan's points, used in turn within process_scan(): the heading's body-frame points
+  // (and their surface directions), then the SLAM's world-oriented points, then the wall
+  // sensing's body-frame points. Each module fills it before use and keeps nothing in it
+  // between scans. Declared before the modules that are given it.
+  heading::HeadingStorage<kScanCapacity> scan_scratch_;
   drivers::ScipClient laser_;
   ScanHealth scan_health_;
   heading::HeadingEstimator heading_;
@@ -98,9 +115,6 @@ class SlamBoard final : private boardlink::Handler {
   drivers::MapPublisher<slam::kMaxMapLines> map_publisher_;
   Period heartbeat_;
   Period stats_;
-
-  nav::ScanPoint body_points_[drivers::ScipClient::kMaxValues] = {};
-  telemetry::MapLineData wire_lines_[slam::kMaxMapLines] = {};  // the map as published
 
   boardlink::NavState nav_{};
   uint32_t nav_rx_ms_ = 0;

@@ -16,7 +16,11 @@ namespace {
 constexpr float kMetresPerMillimetre = 0.001f;
 }
 
-HeadingEstimator::HeadingEstimator(const HeadingParams& params) : params_(params) {
+HeadingEstimator::HeadingEstimator(HeadingScratch scratch, const HeadingParams& params)
+    : params_(params),
+      // Without a directions buffer no point can be kept.
+      points_(scratch.directions != nullptr ? scratch.points : icam::slam::PointScratch{}),
+      directions_(scratch.directions) {
   histogram_.configure(params_.bin_width_rad);
 }
 
@@ -33,8 +37,9 @@ HeadingResult HeadingEstimator::update(const icam::slam::Scan& scan, float predi
   // Body-frame points of the valid values, in beam order.
   points_.clear();
   uint16_t count = scan.count;
-  if (count > kMaxScanPoints) {
-    count = kMaxScanPoints;
+  const uint16_t capacity = static_cast<uint16_t>(points_.capacity());
+  if (count > capacity) {
+    count = capacity;
     result.scan_truncated = true;
   }
   if (scan.range_mm == nullptr) count = 0;
@@ -42,7 +47,7 @@ HeadingResult HeadingEstimator::update(const icam::slam::Scan& scan, float predi
     if (!icam::slam::scan_value_valid(scan, i)) continue;
     const float r_m = static_cast<float>(scan.range_mm[i]) * kMetresPerMillimetre;
     const float a = scan.angle_first_rad + static_cast<float>(i) * scan.angle_step_rad;
-    // Cannot fail: count <= kMaxScanPoints.
+    // Cannot fail: count <= capacity.
     (void)points_.push_back(icam::slam::Point2{r_m * cosf(a), r_m * sinf(a)});
   }
   result.valid_points = static_cast<uint16_t>(points_.size());

@@ -8,11 +8,11 @@
 #pragma once
 #include <stdint.h>
 
-#include "protocol/common/fixed_vector.h"
 #include "target/heading/folded_histogram.h"
 #include "target/heading/heading_params.h"
 #include "target/slam/point2.h"
 #include "target/slam/scan.h"
+#include "target/slam/scan_points.h"
 
 namespace icam::heading {
 
@@ -30,12 +30,32 @@ struct HeadingResult {
   uint16_t valid_points = 0;     // scan values used (error codes and out-of-range dropped)
   uint16_t directions = 0;       // points whose local surface direction was counted
   uint16_t wall_runs = 0;        // runs of points fitted for the final refinement
-  bool scan_truncated = false;   // the scan had more than kMaxScanPoints values
+  bool scan_truncated = false;   // the scan had more values than the scratch's capacity
+};
+
+// The caller's buffers for one scan, used only inside update() (free for other use between
+// updates): the body-frame points and the local surface direction of each, both of
+// points.capacity entries. On the SLAM board the points are the buffer the SLAM and the
+// wall sensing use next (target/apps/slam_board.h).
+struct HeadingScratch {
+  icam::slam::PointScratch points;
+  int16_t* directions = nullptr;
+};
+
+// Storage for a HeadingScratch of Capacity points.
+template <uint16_t Capacity>
+struct HeadingStorage : icam::slam::PointStorage<Capacity> {
+  int16_t directions[Capacity] = {};
+  HeadingScratch scratch() {
+    return HeadingScratch{icam::slam::PointStorage<Capacity>::scratch(), directions};
+  }
 };
 
 class HeadingEstimator {
  public:
-  explicit HeadingEstimator(const HeadingParams& params = HeadingParams{});
+  // scratch: the caller's buffers (see HeadingScratch); a scan with more values than they
+  // hold is truncated (HeadingResult::scan_truncated).
+  explicit HeadingEstimator(HeadingScratch scratch, const HeadingParams& params = HeadingParams{});
 
   // The known initial orientation of the vehicle in the world frame [rad].
   void reset(float initial_yaw_rad);
@@ -56,9 +76,21 @@ class HeadingEstimator {
   HeadingParams params_;
   float yaw_rad_ = 0.0f;
   FoldedHistogram histogram_;
-  icam::FixedVector<icam::slam::Point2, kMaxScanPoints> points_;
-  // Local surface direction of each point (wall_runs.h), kept for the refinement.
-  int16_t directions_[kMaxScanPoints] = {};
+  icam::slam::ScanPoints points_;  // over the caller's buffer
+  // Local surface direction of each point (wall_runs.h), kept for the refinement; the
+  // caller's buffer, points_.capacity() entries.
+  int16_t* directions_ = nullptr;
+};
+
+// A HeadingEstimator with buffers of its own, for use on its own (tests, rig/replay,
+// benchmarks): full resolution by default.
+template <uint16_t Capacity = icam::slam::kFullScanPoints>
+class StandaloneHeadingEstimator : private HeadingStorage<Capacity>, public HeadingEstimator {
+ public:
+  explicit StandaloneHeadingEstimator(const HeadingParams& params = HeadingParams{})
+      : HeadingStorage<Capacity>(), HeadingEstimator(HeadingStorage<Capacity>::scratch(), params) {}
+  StandaloneHeadingEstimator(const StandaloneHeadingEstimator&) = delete;
+  StandaloneHeadingEstimator& operator=(const StandaloneHeadingEstimator&) = delete;
 };
 
 }  // namespace icam::heading

@@ -7,8 +7,6 @@
 
 namespace icam::heading {
 
-// Largest number of beams in one scan (UTM-30LX at full resolution: 1081 steps).
-constexpr uint16_t kMaxScanPoints = 1081;
 // Largest number of histogram bins over the 90 degrees of the folded histogram (0.25 deg bins).
 constexpr uint16_t kMaxHistogramBins = 360;
 

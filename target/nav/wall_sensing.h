@@ -18,13 +18,14 @@
 #include <stdint.h>
 
 #include "protocol/common/fixed_vector.h"
+#include "target/slam/point2.h"
 
 namespace icam::nav {
 
-struct ScanPoint {
-  float x_m = 0.0f;  // body frame: forward
-  float y_m = 0.0f;  // body frame: left
-};
+// A point in the body frame: x_m forward, y_m left. The SLAM's point type, so that the SLAM
+// board senses the walls in the scan buffer the heading and the SLAM used before
+// (target/apps/slam_board.h), without a buffer of its own.
+using ScanPoint = icam::slam::Point2;
 
 // Parameter table. Distances in metres, body frame (after the optional rotation, see sense()).
 struct WallSensingParams {

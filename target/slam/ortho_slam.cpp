@@ -18,7 +18,8 @@ float clamp_speed(float v_mps, float max_mps) {
 constexpr Scan kEmptyScan{};
 }  // namespace
 
-OrthoSlam::OrthoSlam(const SlamParams& params) : params_(params) {}
+OrthoSlam::OrthoSlam(PointScratch points, const SlamParams& params)
+    : params_(params), points_(points) {}
 
 void OrthoSlam::reset(Pose2 start) {
   pose_ = start;

@@ -5,8 +5,10 @@
 //   6. motion estimate per axis, one step (motion_estimate.h),
 //   7. map update and optimisation (line_map.h).
 // The pose is estimated on every call (5 Hz, for the controllers); the map is updated only
-// when asked (1 Hz, as the paper's SLAM board). Everything lives in the object: no heap,
-// the scratch of one step is bounded by the capacities of slam_params.h.
+// when asked (1 Hz, as the paper's SLAM board). No heap: the state and the scratch of one
+// step live in the object, bounded by the capacities of slam_params.h, except the scan's
+// points, which go into a buffer the caller owns (scan_points.h: the SLAM board shares one
+// with the heading and the wall sensing; StandaloneOrthoSlam brings its own).
 #pragma once
 #include <stdint.h>
 
@@ -17,6 +19,7 @@
 #include "target/slam/pose2.h"
 #include "target/slam/preprocess.h"
 #include "target/slam/scan.h"
+#include "target/slam/scan_points.h"
 #include "target/slam/slam_params.h"
 #include "target/slam/split_merge.h"
 
@@ -59,7 +62,10 @@ struct StepResult {
 
 class OrthoSlam {
  public:
-  explicit OrthoSlam(const SlamParams& params = SlamParams{});
+  // points: the caller's buffer for one scan's points, used only inside step() (free for
+  // other use between steps); a scan with more values than its capacity is truncated
+  // (StepResult::scratch_full).
+  explicit OrthoSlam(PointScratch points, const SlamParams& params = SlamParams{});
 
   // Empties the map; the world frame is the one start is given in.
   void reset(Pose2 start);
@@ -86,12 +92,23 @@ class OrthoSlam {
   float unmeasured_x_s_ = 0.0f;
   float unmeasured_y_s_ = 0.0f;
 
-  ScanPoints points_;
+  ScanPoints points_;  // over the caller's buffer
   Clusters clusters_;
   ScanLines lines_;
   OrthoLines ortho_;
   Candidates candidates_;
   LineMap map_;
+};
+
+// An OrthoSlam with a points buffer of its own, for use on its own (tests, rig/replay,
+// benchmarks): full resolution by default.
+template <uint16_t Capacity = kFullScanPoints>
+class StandaloneOrthoSlam : private PointStorage<Capacity>, public OrthoSlam {
+ public:
+  explicit StandaloneOrthoSlam(const SlamParams& params = SlamParams{})
+      : PointStorage<Capacity>(), OrthoSlam(PointStorage<Capacity>::scratch(), params) {}
+  StandaloneOrthoSlam(const StandaloneOrthoSlam&) = delete;
+  StandaloneOrthoSlam& operator=(const StandaloneOrthoSlam&) = delete;
 };
 
 }  // namespace icam::slam

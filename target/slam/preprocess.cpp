@@ -12,10 +12,11 @@ PreprocessStats preprocess(const Scan& scan, float yaw_rad, const SlamParams& pa
   PreprocessStats stats;
   out.clear();
   uint16_t count = scan.range_mm == nullptr ? 0 : scan.count;
-  if (count > kMaxScanPoints) {
+  const uint16_t capacity = static_cast<uint16_t>(out.capacity());
+  if (count > capacity) {
     stats.truncated = true;
-    stats.dropped_points = static_cast<uint16_t>(count - kMaxScanPoints);
-    count = kMaxScanPoints;
+    stats.dropped_points = static_cast<uint16_t>(count - capacity);
+    count = capacity;
   }
   for (uint16_t i = 0; i < count; ++i) {
     const float r_m = static_cast<float>(scan.range_mm[i]) * kMetresPerMillimetre;

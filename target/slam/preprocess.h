@@ -5,21 +5,19 @@
 #pragma once
 #include <stdint.h>
 
-#include "protocol/common/fixed_vector.h"
-#include "target/slam/point2.h"
 #include "target/slam/scan.h"
+#include "target/slam/scan_points.h"
 #include "target/slam/slam_params.h"
 
 namespace icam::slam {
 
-using ScanPoints = icam::FixedVector<Point2, kMaxScanPoints>;
-
 struct PreprocessStats {
   uint16_t valid_points = 0;
   uint16_t dropped_points = 0;  // error codes, out of range, beyond max_range_used_m
-  bool truncated = false;       // the scan had more values than kMaxScanPoints
+  bool truncated = false;       // the scan had more values than out's capacity
 };
 
+// out: the caller's buffer (scan_points.h); values beyond its capacity are dropped.
 PreprocessStats preprocess(const Scan& scan, float yaw_rad, const SlamParams& params,
                            ScanPoints& out);
 

@@ -1,7 +1,8 @@
 // The orthogonal SLAM's parameter table (paper, section 4, and DESIGN.md "The firmware"):
 // every decision variable with its unit, default and sensible range, plus the fixed
-// capacities that size the board's RAM (OrthoSlam is about 32 KiB with these; the
-// SlamMemory test prints the figure).
+// capacities that size the board's RAM (OrthoSlam is about 24 KiB with these, the scan's
+// points not included: they live in the caller's buffer, scan_points.h; the SlamMemory
+// test prints the figure).
 #pragma once
 #include <stdint.h>
 
@@ -10,8 +11,6 @@
 namespace icam::slam {
 
 // ---- capacities (compile time: they size the RAM) ----
-// Values of one scan (UTM-30LX full resolution 1081; the URG-04LX has 681).
-constexpr uint16_t kMaxScanPoints = 1081;
 // Clusters of one scan; the rest of a scan beyond the last cluster is dropped and reported.
 constexpr uint16_t kMaxClusters = 160;
 // Lines extracted from one scan (split-and-merge output) and orthogonal lines kept.

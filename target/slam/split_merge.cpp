@@ -4,7 +4,7 @@ namespace icam::slam {
 namespace {
 
 // Depth of the split stack; a segment that would need more is kept unsplit (and the
-// extraction reported full). log2(kMaxScanPoints) levels would do for balanced splits.
+// extraction reported full). log2(kFullScanPoints) levels would do for balanced splits.
 constexpr uint16_t kSplitStackDepth = 48;
 
 // Mean of `count` points from index `from` in direction `step` (chord ends robust to noise).

@@ -54,8 +54,11 @@ namespace icam::drivers {
 
 class ScipClient {
  public:
-  // A full UTM-30LX scan (steps 0..1080, cluster 1).
-  static constexpr uint16_t kMaxValues = 1081;
+  // Values of one scan (compile time: it sizes the driver's two scan buffers, 6 B a value).
+  // The SLAM board's capacity (target/apps/slam_board.h kScanCapacity): it asks the
+  // UTM-30LX for 271 values (cluster 4) and the URG-04LX for at most 681; a configuration
+  // asking for more fails at connection (kFailedGeometry, GeometryError::kTooManyValues).
+  static constexpr uint16_t kMaxValues = 768;
 
   ScipClient(const ScipClientParams& params, hal::Uart& uart, const hal::Clock& clock);
   ScipClient(const ScipClient&) = delete;

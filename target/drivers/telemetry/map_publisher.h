@@ -6,8 +6,10 @@
 // (on request or after such a gap) go out over as many calls as the line needs.
 //
 // No journal needed from the map: the publisher keeps its own sorted copy of what it sent
-// (Capacity lines). The map now is sorted in the caller's buffer, not in a second copy of
-// the map here: on the SLAM board every map-sized copy is 10 KiB of its RAM.
+// (Capacity lines). The map now is not copied at all: publish() reads it through the
+// caller's line_at(i) in publish_from() (the SLAM board converts each map line to its wire form there) and
+// sorts only an index (2 B a line): on the SLAM board every map-sized copy is 10 KiB of
+// its RAM.
 // Header-only template: the capacity is the map's.
 #pragma once
 #include <stddef.h>
@@ -31,13 +33,13 @@ struct MapPublisherCounters {
 template <size_t Capacity>
 class MapPublisher {
  public:
-  // The board's map now, in lines[0..count) (any order, unique ids): sorted by id in place
-  // (the buffer is the caller's scratch), a duplicate id dropped and counted. Sends the
-  // changes and the checksum.
-  void publish(telemetry::MapLineData* lines, size_t count, FramedPort& port) {
-    scratch_ = lines;
-    sort_in_place(count);
-    const size_t changes = count_changes();
+  // The board's map now: line_at(i) for i in [0, count) returns line i as
+  // telemetry::MapLineData (any order, unique ids; a duplicate id is dropped and counted).
+  // Sends the changes and the checksum. line_at is called only during this call.
+  template <typename LineAt>
+  void publish_from(const LineAt& line_at, size_t count, FramedPort& port) {
+    sort_by_id(line_at, count);
+    const size_t changes = count_changes(line_at);
     if (changes > 0 && snapshot_active_) {
       snapshot_active_ = false;  // the map changed under it: start over at the new revision
       snapshot_pending_ = true;
@@ -49,13 +51,17 @@ class MapPublisher {
         ++counters_.changes_not_sent;
         snapshot_pending_ = true;
       } else {
-        send_changes(port);
+        send_changes(line_at, port);
       }
-      for (size_t i = 0; i < scratch_count_; ++i) sent_[i] = scratch_[i];
-      sent_count_ = scratch_count_;
+      for (size_t i = 0; i < now_count_; ++i) sent_[i] = line_at(order_[i]);
+      sent_count_ = now_count_;
     }
     service(port);
     if (!snapshot_active_ && !snapshot_pending_) send_checksum(port);
+  }
+  // The same from lines[0..count) (not modified).
+  void publish(const telemetry::MapLineData* lines, size_t count, FramedPort& port) {
+    publish_from([lines](size_t i) { return lines[i]; }, count, port);
   }
 
   // The ground station asked for the whole map.
@@ -95,54 +101,65 @@ class MapPublisher {
   const MapPublisherCounters& counters() const { return counters_; }
 
  private:
-  void sort_in_place(size_t count) {
+  // order_[0..now_count_): the indices of the map now, by id.
+  template <typename LineAt>
+  void sort_by_id(const LineAt& line_at, size_t count) {
     if (count > Capacity) {
       counters_.lines_refused += static_cast<uint32_t>(count - Capacity);
       count = Capacity;
     }
-    scratch_count_ = 0;
+    now_count_ = 0;
     for (size_t i = 0; i < count; ++i) {
-      // Insertion by id into scratch_[0..scratch_count_), which never passes i: maps change
-      // little between steps and arrive nearly in order, so this stays cheap.
-      const telemetry::MapLineData line = scratch_[i];
-      size_t k = scratch_count_;
-      while (k > 0 && scratch_[k - 1].id > line.id) --k;
-      if (k > 0 && scratch_[k - 1].id == line.id) {
+      // Insertion by id: maps change little between steps and arrive nearly in order, so
+      // this stays cheap.
+      const uint16_t id = line_at(i).id;
+      size_t k = now_count_;
+      while (k > 0 && line_at(order_[k - 1]).id > id) --k;
+      if (k > 0 && line_at(order_[k - 1]).id == id) {
         ++counters_.duplicate_ids;
         continue;
       }
-      for (size_t j = scratch_count_; j > k; --j) scratch_[j] = scratch_[j - 1];
-      scratch_[k] = line;
-      ++scratch_count_;
+      for (size_t j = now_count_; j > k; --j) order_[j] = order_[j - 1];
+      order_[k] = static_cast<Index>(i);
+      ++now_count_;
     }
   }
 
-  // Walks sent_ and scratch_ (both sorted by id) together; calls f(old, now) per id with
+  // Walks sent_ and the map now (both by id) together; calls f(old, now) per id with
   // nullptr for a side without it.
-  template <typename F>
-  void merge(F f) const {
+  template <typename LineAt, typename F>
+  void merge(const LineAt& line_at, F f) const {
     size_t a = 0, b = 0;
-    while (a < sent_count_ || b < scratch_count_) {
-      if (b == scratch_count_ || (a < sent_count_ && sent_[a].id < scratch_[b].id)) {
+    while (a < sent_count_ || b < now_count_) {
+      if (b == now_count_) {
         f(&sent_[a++], nullptr);
-      } else if (a == sent_count_ || scratch_[b].id < sent_[a].id) {
-        f(nullptr, &scratch_[b++]);
+        continue;
+      }
+      const telemetry::MapLineData now = line_at(order_[b]);
+      if (a < sent_count_ && sent_[a].id < now.id) {
+        f(&sent_[a++], nullptr);
+      } else if (a == sent_count_ || now.id < sent_[a].id) {
+        f(nullptr, &now);
+        ++b;
       } else {
-        f(&sent_[a++], &scratch_[b++]);
+        f(&sent_[a++], &now);
+        ++b;
       }
     }
   }
 
-  size_t count_changes() const {
+  template <typename LineAt>
+  size_t count_changes(const LineAt& line_at) const {
     size_t n = 0;
-    merge([&](const telemetry::MapLineData* old, const telemetry::MapLineData* now) {
+    merge(line_at, [&](const telemetry::MapLineData* old, const telemetry::MapLineData* now) {
       if (old == nullptr || now == nullptr || !(*old == *now)) ++n;
     });
     return n;
   }
 
-  void send_changes(FramedPort& port) {
-    merge([&](const telemetry::MapLineData* old, const telemetry::MapLineData* now) {
+  template <typename LineAt>
+  void send_changes(const LineAt& line_at, FramedPort& port) {
+    merge(line_at, [&](const telemetry::MapLineData* old, const telemetry::MapLineData* now) {
       if (now == nullptr) {
         telemetry::MapLineRemove m;
         m.revision = ++revision_;
@@ -170,8 +187,10 @@ class MapPublisher {
 
   telemetry::MapLineData sent_[Capacity] = {};     // what the ground station holds, by id
   size_t sent_count_ = 0;
-  telemetry::MapLineData* scratch_ = nullptr;  // the map now, by id (the caller's buffer, in publish())
-  size_t scratch_count_ = 0;
+  using Index = uint16_t;
+  static_assert(Capacity <= 0xFFFFu, "map indices are 16 bits");
+  Index order_[Capacity] = {};  // the map now, by id: indices for line_at (in publish())
+  size_t now_count_ = 0;
   uint32_t revision_ = 0;
   bool snapshot_pending_ = false;
   bool snapshot_active_ = false;

@@ -23,7 +23,7 @@ using test::World;
 
 // The board's scan: 1 deg values over 270 deg (UTM-30LX with MD cluster 4).
 struct Stages {
-  ScanPoints points;
+  OwnedScanPoints<> points;
   Clusters clusters;
   ScanLines lines;
   OrthoLines ortho;

@@ -47,7 +47,7 @@ struct RelationErrors {
 // use_odometry) and scores it on the relations.
 RelationErrors run_log(const std::vector<LogScan>& log, const std::vector<Relation>& rel,
                        bool use_odometry) {
-  HeadingEstimator est;
+  StandaloneHeadingEstimator<> est;
   std::vector<double> yaw(log.size());
   std::vector<bool> valid(log.size());
   RelationErrors out;

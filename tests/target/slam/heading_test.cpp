@@ -3,8 +3,10 @@
 // across the 90 degree ambiguity and through full turns.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "target/heading/heading_estimator.h"
 #include "target/slam/angles.h"
@@ -49,7 +51,7 @@ struct Track {
 template <typename PathFn>
 Track track(const World& world, const ScanSpec& spec, uint32_t seed, int steps, PathFn path) {
   std::mt19937 rng(seed);
-  HeadingEstimator est;
+  StandaloneHeadingEstimator<> est;
   double x, y, yaw;
   path(0, x, y, yaw);
   est.reset(static_cast<float>(yaw));
@@ -159,7 +161,7 @@ TEST(Heading, FirstScanPicksTheSolutionNearestTheInitialHeading) {
   SimScan s;
   // True yaw 100 deg; told 95 deg (the nearest of 10, 100, 190, 280 is 100).
   make_scan(room_world(), 0.0, 0.0, 100.0 * kDeg, spec, rng, 0, s);
-  HeadingEstimator est;
+  StandaloneHeadingEstimator<> est;
   est.reset(static_cast<float>(95.0 * kDeg));
   const HeadingResult r = est.update(s.scan);
   ASSERT_TRUE(r.valid);
@@ -179,7 +181,7 @@ TEST(Heading, ScanWithoutWallsKeepsThePreviousHeading) {
   scan.angle_step_rad = static_cast<float>(kDeg);
   scan.range_min_mm = 20;
   scan.range_max_mm = 30000;
-  HeadingEstimator est;
+  StandaloneHeadingEstimator<> est;
   est.reset(0.3f);
   const HeadingResult r = est.update(scan);
   EXPECT_FALSE(r.valid);
@@ -189,7 +191,7 @@ TEST(Heading, ScanWithoutWallsKeepsThePreviousHeading) {
 }
 
 TEST(Heading, ScanLongerThanCapacityIsTruncatedAndReported) {
-  std::vector<uint16_t> ranges(kMaxScanPoints + 20, 2000);
+  std::vector<uint16_t> ranges(icam::slam::kFullScanPoints + 20, 2000);
   icam::slam::Scan scan;
   scan.range_mm = ranges.data();
   scan.count = static_cast<uint16_t>(ranges.size());
@@ -197,11 +199,60 @@ TEST(Heading, ScanLongerThanCapacityIsTruncatedAndReported) {
   scan.angle_step_rad = 0.003f;
   scan.range_min_mm = 20;
   scan.range_max_mm = 30000;
-  HeadingEstimator est;
+  StandaloneHeadingEstimator<> est;
   est.reset(0.0f);
   const HeadingResult r = est.update(scan);
   EXPECT_TRUE(r.scan_truncated);
-  EXPECT_EQ(r.valid_points, kMaxScanPoints);
+  EXPECT_EQ(r.valid_points, icam::slam::kFullScanPoints);
+  // A smaller caller-owned buffer (the board's kind): cut at its capacity, nothing written
+  // past it.
+  struct Guarded {
+    HeadingStorage<100> storage;
+    icam::slam::Point2 after[4] = {{7.0f, 7.0f}, {7.0f, 7.0f}, {7.0f, 7.0f}, {7.0f, 7.0f}};
+  } g;
+  HeadingEstimator small(g.storage.scratch());
+  small.reset(0.0f);
+  const HeadingResult rs = small.update(scan);
+  EXPECT_TRUE(rs.scan_truncated);
+  EXPECT_EQ(rs.valid_points, 100);
+  for (const auto& p : g.after) EXPECT_EQ(p.x_m, 7.0f);
+}
+
+TEST(Heading, SameResultWithTheBufferSharedWithAnotherUser) {
+  // The board's way: one buffer, overwritten by another module between two updates; the
+  // heading keeps nothing in it from one scan to the next.
+  std::vector<uint16_t> ranges(271);
+  for (size_t i = 0; i < ranges.size(); ++i) {
+    const double a = -2.356 + 0.01745 * static_cast<double>(i) + 0.2;
+    const double c = std::cos(a), s = std::sin(a);
+    const double tx = std::fabs(c) > 1e-9 ? 3.0 / std::fabs(c) : 1e9;
+    const double ty = std::fabs(s) > 1e-9 ? 2.0 / std::fabs(s) : 1e9;
+    ranges[i] = static_cast<uint16_t>(std::lround(std::min(tx, ty) * 1000.0));
+  }
+  icam::slam::Scan scan;
+  scan.range_mm = ranges.data();
+  scan.count = static_cast<uint16_t>(ranges.size());
+  scan.angle_first_rad = -2.356f;
+  scan.angle_step_rad = 0.01745f;
+  scan.range_min_mm = 20;
+  scan.range_max_mm = 30000;
+  HeadingStorage<768> shared;
+  HeadingEstimator est(shared.scratch());
+  StandaloneHeadingEstimator<> own;
+  est.reset(0.0f);
+  own.reset(0.0f);
+  for (int k = 0; k < 3; ++k) {
+    const HeadingResult a = est.update(scan);
+    const HeadingResult b = own.update(scan);
+    ASSERT_TRUE(b.valid);
+    EXPECT_EQ(a.valid, b.valid);
+    EXPECT_EQ(a.yaw_rad, b.yaw_rad);  // bit for bit
+    EXPECT_EQ(a.quality, b.quality);
+    EXPECT_EQ(a.wall_runs, b.wall_runs);
+    for (auto& p : shared.points) p = icam::slam::Point2{-1.0f, 99.0f};  // the next user
+    for (auto& d : shared.directions) d = 12345;
+  }
+  EXPECT_NEAR(est.yaw_rad(), 0.2f, 0.01f);
 }
 
 }  // namespace

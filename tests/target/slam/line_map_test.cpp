@@ -4,11 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "target/heading/heading_estimator.h"
 #include "target/slam/line_map.h"
 #include "target/slam/ortho_slam.h"
+#include "tests/target/slam/sim_world.h"
 
 namespace icam::slam {
 namespace {
@@ -222,7 +224,7 @@ TEST(SlamMap, OrthoSlamJournalListsTheChangesOfEachMapUpdate) {
     const double ty = std::fabs(s) > 1e-9 ? 2.0 / std::fabs(s) : 1e9;
     ranges[static_cast<size_t>(i)] = static_cast<uint16_t>(std::lround(std::min(tx, ty) * 1000.0));
   }
-  OrthoSlam slam;
+  StandaloneOrthoSlam<> slam;
   slam.reset(Pose2{});
   StepResult r = slam.step(scan, 0.0f, 0, true);
   ASSERT_TRUE(r.map_updated);
@@ -247,12 +249,45 @@ TEST(SlamMap, OrthoSlamJournalListsTheChangesOfEachMapUpdate) {
 
 TEST(SlamMemory, SlamAndHeadingFitTheBoardWithRoomFor500Lines) {
   static_assert(kMaxMapLines >= 500);
-  static_assert(kMaxScanPoints >= 1081);
+  // The scan's points are the caller's (scan_points.h): the board's one shared buffer.
   const size_t bytes = sizeof(OrthoSlam) + sizeof(heading::HeadingEstimator);
-  std::printf("RAM: OrthoSlam %zu B, HeadingEstimator %zu B, together %zu B of 65536\n",
-              sizeof(OrthoSlam), sizeof(heading::HeadingEstimator), bytes);
-  // Leave at least 16 KiB of the 64 KiB for stacks, drivers and link buffers.
-  EXPECT_LE(bytes, 48u * 1024u);
+  std::printf("RAM (host): OrthoSlam %zu B (LineMap %zu B), HeadingEstimator %zu B, together %zu B of 65536;"
+              " a 768-point scan scratch %zu B\n",
+              sizeof(OrthoSlam), sizeof(LineMap), sizeof(heading::HeadingEstimator), bytes,
+              sizeof(heading::HeadingStorage<768>));
+  // Leave room in the 64 KiB for the scan scratch, the drivers, the telemetry and stacks.
+  EXPECT_LE(bytes, 32u * 1024u);
+}
+
+TEST(SlamMemory, SharedPointBufferGivesTheSameStepsAsAnOwnOne) {
+  // The board's way: the points buffer is overwritten by other modules between two steps;
+  // OrthoSlam keeps nothing in it from one step to the next.
+  test::World w;
+  w.add_box(-3.0, -2.0, 3.0, 2.0);
+  std::mt19937 rng(7);
+  PointStorage<768> shared;
+  OrthoSlam a(shared.scratch());
+  StandaloneOrthoSlam<> b;
+  a.reset(Pose2{});
+  b.reset(Pose2{});
+  for (int k = 0; k < 10; ++k) {
+    const double x = 0.05 * k;
+    const uint32_t now_ms = static_cast<uint32_t>(200 * k);
+    test::SimScan s;
+    test::make_scan(w, x, 0.0, 0.0, test::ScanSpec::utm30lx(), rng, now_ms, s);
+    const StepResult ra = a.step(s.scan, 0.0f, now_ms, k % 5 == 0);
+    const StepResult rb = b.step(s.scan, 0.0f, now_ms, k % 5 == 0);
+    EXPECT_EQ(ra.pose.x_m, rb.pose.x_m);  // bit for bit
+    EXPECT_EQ(ra.pose.y_m, rb.pose.y_m);
+    EXPECT_EQ(ra.valid_points, rb.valid_points);
+    EXPECT_EQ(ra.lines_orthogonal, rb.lines_orthogonal);
+    EXPECT_EQ(ra.map_lines, rb.map_lines);
+    EXPECT_FALSE(ra.scratch_full);
+    for (Point2& p : shared.points) p = Point2{99.0f, -99.0f};  // the next user
+  }
+  EXPECT_NEAR(a.pose().x_m, 0.45f, 0.01f);
+  ASSERT_EQ(a.map().size(), b.map().size());
+  for (uint16_t i = 0; i < a.map().size(); ++i) EXPECT_EQ(a.map()[i].offset_m, b.map()[i].offset_m);
 }
 
 }  // namespace

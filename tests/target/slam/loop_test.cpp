@@ -60,8 +60,8 @@ LoopRun fly_loop(const World& world, const ScanSpec& spec, uint32_t seed, double
   // Enough steps to fly the laps at the slowest speed; the flight ends at the start.
   const int max_steps = static_cast<int>(laps * 36.0 / (speed_mps * (1.0 - speed_swing) * period_s)) + 1;
   double s_m = 0.0;  // distance flown along the path
-  heading::HeadingEstimator heading;
-  OrthoSlam slam;
+  heading::StandaloneHeadingEstimator<> heading;
+  StandaloneOrthoSlam<> slam;
   heading.reset(0.0f);
   slam.reset(Pose2{0.0f, 0.0f, 0.0f});
   LoopRun run;

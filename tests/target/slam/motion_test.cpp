@@ -104,7 +104,7 @@ TEST(SlamMotion, KnownDisplacementIsRecoveredFromScans) {
   std::mt19937 rng(31);
   ScanSpec spec;
   spec.noise_sigma_m = 0.01;
-  OrthoSlam slam;
+  StandaloneOrthoSlam<> slam;
   slam.reset(Pose2{0.0f, 0.0f, 0.0f});
   SimScan s0;
   make_scan(w, 0.0, 0.0, 0.0, spec, rng, 0, s0);
@@ -128,7 +128,7 @@ TEST(SlamMotion, DisplacementBeyondTheSpeedBoundIsNotFollowed) {
   w.add_box(-4.0, -3.0, 5.0, 3.5);
   std::mt19937 rng(32);
   ScanSpec spec;
-  OrthoSlam slam;
+  StandaloneOrthoSlam<> slam;
   slam.reset(Pose2{});
   SimScan s0;
   make_scan(w, 0.0, 0.0, 0.0, spec, rng, 0, s0);
@@ -153,7 +153,7 @@ void corridor_run(Prediction prediction) {
   std::mt19937 rng(33);
   SlamParams p;
   p.prediction = prediction;
-  OrthoSlam slam(p);
+  StandaloneOrthoSlam<> slam(p);
   slam.reset(Pose2{});
   const double v = 0.3;  // m/s along x, drifting in y
   double x = 0.0;
@@ -205,7 +205,7 @@ TEST(SlamMotion, WallsGrowWithThePredictionOnlyWhenAllowed) {
     std::mt19937 rng(38);
     SlamParams p;
     p.extend_when_unmeasured = allowed == 1;
-    OrthoSlam slam(p);
+    StandaloneOrthoSlam<> slam(p);
     slam.reset(Pose2{});
     for (int k = 0; k <= 150; ++k) {
       SimScan s;
@@ -244,7 +244,7 @@ TEST(SlamMotion, ConstantVelocityCarriesThroughTheFeaturelessStretch) {
   spec.noise_sigma_m = 0.01;
   spec.range_max_mm = 6000;
   std::mt19937 rng(34);
-  OrthoSlam slam;
+  StandaloneOrthoSlam<> slam;
   slam.reset(Pose2{});
   double x = 0.0;
   for (int k = 0; k <= 150; ++k) {
@@ -271,7 +271,7 @@ TEST(SlamRobustness, EmptyScanAndBadYawKeepThePredictionAndTheMap) {
   ScanSpec spec;
   SlamParams p;
   p.prediction = Prediction::kZeroMotion;
-  OrthoSlam slam(p);
+  StandaloneOrthoSlam<> slam(p);
   slam.reset(Pose2{1.0f, 2.0f, 0.0f});
   SimScan s0;
   make_scan(w, 1.0, 2.0, 0.0, spec, rng, 0, s0);
@@ -330,7 +330,7 @@ TEST(SlamRobustness, ClockJumpsDoNotTurnTheVelocityIntoALeap) {
   spec.count = 360;
   spec.range_max_mm = 6000;
   std::mt19937 rng(36);
-  OrthoSlam slam;
+  StandaloneOrthoSlam<> slam;
   slam.reset(Pose2{});
   for (int k = 0; k <= 10; ++k) {
     SimScan s;

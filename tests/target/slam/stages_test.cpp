@@ -32,7 +32,7 @@ TEST(SlamPreprocess, DropsErrorCodesAndOutOfRangeAndRotatesByTheHeading) {
   scan.range_max_mm = 30000;
   SlamParams p;
   p.max_range_used_m = 30.0f;
-  ScanPoints pts;
+  OwnedScanPoints<> pts;
   const float yaw = static_cast<float>(90 * kDeg);
   const PreprocessStats s = preprocess(scan, yaw, p, pts);
   EXPECT_EQ(s.valid_points, 3);
@@ -57,15 +57,46 @@ TEST(SlamPreprocess, MaxRangeUsedDropsFarPoints) {
   scan.range_max_mm = 30000;
   SlamParams p;
   p.max_range_used_m = 12.0f;
-  ScanPoints pts;
+  OwnedScanPoints<> pts;
   const PreprocessStats s = preprocess(scan, 0.0f, p, pts);
   EXPECT_EQ(s.valid_points, 2);
   EXPECT_EQ(s.dropped_points, 1);
 }
 
 // ---------------------------------------------------------------- 3. clustering
+TEST(SlamPreprocess, ScanLongerThanTheCallersBufferIsTruncatedAndReported) {
+  // 12 values, a buffer of 8 (in a struct with a guard after it): 8 points, 4 dropped.
+  std::vector<uint16_t> ranges(12, 2000);
+  Scan scan;
+  scan.range_mm = ranges.data();
+  scan.count = static_cast<uint16_t>(ranges.size());
+  scan.angle_step_rad = 0.01f;
+  scan.range_min_mm = 20;
+  scan.range_max_mm = 30000;
+  struct Guarded {
+    PointStorage<8> storage;
+    Point2 after[4] = {{7.0f, 7.0f}, {7.0f, 7.0f}, {7.0f, 7.0f}, {7.0f, 7.0f}};
+  } g;
+  ScanPoints pts(g.storage.scratch());
+  const PreprocessStats s = preprocess(scan, 0.0f, SlamParams{}, pts);
+  EXPECT_TRUE(s.truncated);
+  EXPECT_EQ(s.valid_points, 8);
+  EXPECT_EQ(s.dropped_points, 4);
+  EXPECT_EQ(pts.size(), 8u);
+  for (const Point2& p : g.after) EXPECT_EQ(p.x_m, 7.0f);
+  // Exactly the capacity: not truncated.
+  scan.count = 8;
+  EXPECT_FALSE(preprocess(scan, 0.0f, SlamParams{}, pts).truncated);
+  // No buffer at all: every value dropped, reported.
+  ScanPoints none;
+  const PreprocessStats n = preprocess(scan, 0.0f, SlamParams{}, none);
+  EXPECT_TRUE(n.truncated);
+  EXPECT_EQ(n.valid_points, 0);
+  EXPECT_EQ(n.dropped_points, 8);
+}
+
 TEST(SlamClustering, NewClusterWhereConsecutivePointsAreFartherThanQ) {
-  ScanPoints pts;
+  OwnedScanPoints<> pts;
   add_points(pts, 0.0, 1.0, 1.0, 1.0, 11);   // 0.1 m spacing
   add_points(pts, 1.35, 1.0, 2.0, 1.0, 6);   // 0.35 m gap before: new cluster
   add_points(pts, 2.25, 1.0, 3.0, 1.0, 4);   // 0.25 m gap: same cluster as the previous
@@ -86,7 +117,7 @@ TEST(SlamClustering, NewClusterWhereConsecutivePointsAreFartherThanQ) {
 }
 
 TEST(SlamClustering, MoreClustersThanCapacityIsReported) {
-  ScanPoints pts;
+  OwnedScanPoints<> pts;
   for (int k = 0; k < kMaxClusters + 10; ++k) add_points(pts, k * 1.0, 0.0, k * 1.0 + 0.1, 0.0, 5);
   Clusters c;
   const ClusterStats s = cluster_points(pts, SlamParams{}, c);
@@ -97,7 +128,7 @@ TEST(SlamClustering, MoreClustersThanCapacityIsReported) {
 // ---------------------------------------------------------------- 4. split-and-merge
 TEST(SlamSplitMerge, LShapeGivesTwoLinesMeetingAtTheCorner) {
   std::mt19937 rng(3);
-  ScanPoints pts;
+  OwnedScanPoints<> pts;
   add_points(pts, 3.0, -1.0, 3.0, 2.0, 61, 0.01, &rng);   // wall x = 3
   add_points(pts, 2.95, 2.0, 0.0, 2.0, 60, 0.01, &rng);   // wall y = 2
   Clusters c;
@@ -122,7 +153,7 @@ TEST(SlamSplitMerge, NoisyStraightWallStaysOneLine) {
   // 30 mm noise makes single points stray beyond the 5 cm split threshold; the merge of
   // the fitted pieces must put the wall back together.
   std::mt19937 rng(4);
-  ScanPoints pts;
+  OwnedScanPoints<> pts;
   add_points(pts, -3.0, 1.5, 4.0, 1.5, 200, 0.03, &rng);
   Clusters c;
   cluster_points(pts, SlamParams{}, c);
@@ -135,7 +166,7 @@ TEST(SlamSplitMerge, NoisyStraightWallStaysOneLine) {
 
 TEST(SlamSplitMerge, StepInAWallIsNotMergedAway) {
   // A wall with a 0.2 m deep recess: five pieces, none merged across the step.
-  ScanPoints pts;
+  OwnedScanPoints<> pts;
   add_points(pts, 0.0, 2.0, 2.0, 2.0, 41);
   add_points(pts, 2.0, 2.05, 2.0, 2.2, 4);
   add_points(pts, 2.05, 2.2, 3.0, 2.2, 20);
@@ -167,7 +198,7 @@ ScanLines lines_of(const ScanPoints& pts) {
 
 TEST(SlamOrthogonalFit, SnapsNearAxisLinesAndRejectsAThirtyDegreeWall) {
   std::mt19937 rng(6);
-  ScanPoints pts;
+  OwnedScanPoints<> pts;
   // 2 deg off the x axis, mean y 1.0: snapped to an x line at y = mean.
   const double a = 2.0 * kDeg;
   add_points(pts, -2.0, 1.0 - 2.0 * std::tan(a), 2.0, 1.0 + 2.0 * std::tan(a), 80, 0.005, &rng);
@@ -206,7 +237,7 @@ TEST(SlamOrthogonalFit, ToleranceFallsWithThePointCount) {
   // A 5 deg line: kept with 20 points, dropped with 100 (a long line that far off is slanted).
   std::mt19937 rng(7);
   for (int n : {20, 100}) {
-    ScanPoints pts;
+    OwnedScanPoints<> pts;
     const double a = 5.0 * kDeg;
     const double len = n * 0.03;
     add_points(pts, 0.0, 1.0, len * std::cos(a), 1.0 + len * std::sin(a), n, 0.002, &rng);
@@ -218,7 +249,7 @@ TEST(SlamOrthogonalFit, ToleranceFallsWithThePointCount) {
 }
 
 TEST(SlamOrthogonalFit, ShortOrSparseLinesAreDropped) {
-  ScanPoints pts;
+  OwnedScanPoints<> pts;
   add_points(pts, 0.0, 1.0, 0.1, 1.0, 12);   // 0.1 m long: below line_min_length_m
   add_points(pts, 2.0, 1.0, 3.0, 1.0, 5);    // 5 points: below line_min_points
   OrthoLines out;

@@ -25,7 +25,7 @@ constexpr double kPi = 3.14159265358979;
 
 // Stages 2-5 on one scan from (x, y), heading 0 (the UTM-30LX's 270 deg at 0.25 deg).
 struct Extracted {
-  ScanPoints points;
+  OwnedScanPoints<> points;
   Clusters clusters;
   ScanLines lines;
   OrthoLines ortho;
@@ -163,7 +163,7 @@ double fly_corridor(const SlamParams& p, double start_x, double speed_mps, int s
   spec.step_rad = 0.25 * kPi / 180.0;
   spec.noise_sigma_m = 0.01;
   std::mt19937 rng(11);
-  OrthoSlam slam(p);
+  StandaloneOrthoSlam<> slam(p);
   slam.reset(Pose2{static_cast<float>(start_x), 0.0f, 0.0f});
   double x = start_x;
   *x_measured_once = false;

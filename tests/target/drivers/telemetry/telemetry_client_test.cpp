@@ -51,7 +51,7 @@ struct Fixture {
   drivers::TelemetryClient client{uart, clock, tl::kSourceSlamBoard};
   drivers::MapPublisher<32> publisher;
   Seen seen;
-  void publish(std::vector<tl::MapLineData> map) {  // a copy: publish() sorts it in place
+  void publish(const std::vector<tl::MapLineData>& map) {
     publisher.publish(map.data(), map.size(), client.port());
     seen.take(uart);
   }
@@ -124,6 +124,30 @@ TEST(MapPublisher, SnapshotGoesOutOverSeveralCallsWhenTheLineIsBusy) {
   for (const auto& l : f.seen.lines) snapshot_lines += l.op == tl::MapOp::kSnapshot;
   EXPECT_EQ(snapshot_lines, 10u);
   EXPECT_EQ(f.seen.checksums.back().revision, 10u);
+}
+
+TEST(MapPublisher, LinesReadThroughAFunctionGoOutAsFromABuffer) {
+  // publish_from() reads the map through the caller's function (the SLAM board converts
+  // its map lines there, with no copy of the map): the same messages, byte for byte, as
+  // publish() from a buffer, and the buffer is not reordered.
+  const std::vector<std::vector<tl::MapLineData>> maps = {
+      {line(5), line(2), line(9, 30)}, {line(9, 40), line(2), line(5), line(1)}, {line(1), line(9, 40)}};
+  test::FakeUart ua, ub;
+  test::FakeClock clock;
+  drivers::TelemetryClient ca{ua, clock, tl::kSourceSlamBoard}, cb{ub, clock, tl::kSourceSlamBoard};
+  drivers::MapPublisher<32> pa, pb;
+  int calls = 0;
+  for (const auto& m : maps) {
+    const std::vector<tl::MapLineData> before = m;
+    pa.publish(m.data(), m.size(), ca.port());
+    EXPECT_EQ(m, before);
+    pb.publish_from([&](size_t i) { ++calls; return m[i]; }, m.size(), cb.port());
+    EXPECT_EQ(ua.take_tx(), ub.take_tx());
+  }
+  EXPECT_GT(calls, 0);
+  EXPECT_EQ(pa.checksum(), pb.checksum());
+  EXPECT_EQ(pb.line_count(), 2u);
+  EXPECT_EQ(pb.counters().adds, pa.counters().adds);
 }
 
 TEST(MapPublisher, DuplicateIdsAndOverCapacityAreCounted) {
