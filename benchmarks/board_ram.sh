@@ -25,6 +25,10 @@ char map_capacity_lines[icam::slam::kMaxMapLines];
 char size_of_OrthoSlam[sizeof(icam::slam::OrthoSlam)];
 char size_of_HeadingEstimator[sizeof(icam::heading::HeadingEstimator)];
 char size_of_ScipClient[sizeof(icam::drivers::ScipClient)];
+char size_of_MapPublisher[sizeof(icam::drivers::MapPublisher<icam::slam::kMaxMapLines>)];
+char size_of_WallSensor[sizeof(icam::nav::WallSensor)];
+char size_of_scan_scratch[sizeof(icam::heading::HeadingStorage<icam::apps::kScanCapacity>)];
+char scan_capacity_values[icam::apps::kScanCapacity];
 char size_of_SlamBoard[sizeof(icam::apps::SlamBoard)];
 char size_of_NavBoard[sizeof(icam::apps::NavBoard)];
 CPP
