@@ -51,7 +51,7 @@ double corridor_x_error(bool with_prior, Prediction prediction, int steps) {
   std::mt19937 rng(51);
   SlamParams p;
   p.prediction = prediction;
-  OrthoSlam slam(p);
+  StandaloneOrthoSlam<> slam(p);
   slam.reset(Pose2{});
   double x_prev = 0.0, y_prev = 0.0, max_err = 0.0;
   for (int k = 0; k <= steps; ++k) {
@@ -103,7 +103,7 @@ RoomRun room_with_biased_prior(float bias_x_m, float bias_y_m, float error_per_m
   std::mt19937 rng(52);
   SlamParams p;
   p.motion_prior_error_per_m = error_per_m;
-  OrthoSlam slam(p);
+  StandaloneOrthoSlam<> slam(p);
   slam.reset(Pose2{});
   RoomRun out;
   double x_prev = 0.0, y_prev = 0.0;
@@ -151,7 +151,7 @@ TEST(SlamMotionPrior, FirstStepIsTheStartAndANonFinitePriorFallsBackToTheOwnPred
   std::mt19937 rng(53);
   SlamParams p;
   p.prediction = Prediction::kZeroMotion;
-  OrthoSlam slam(p);
+  StandaloneOrthoSlam<> slam(p);
   slam.reset(Pose2{1.0f, 0.0f, 0.0f});
   SimScan s0;
   make_scan(w, 1.0, 0.0, 0.0, spec, rng, 0, s0);
