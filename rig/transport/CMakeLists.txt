@@ -3,7 +3,6 @@
 icam_rig_library(rig_transport
   transport_error.cpp
   termios_rate.cpp
-  termios2_linux.cpp
   pty_link.cpp
   serial_port_link.cpp
   udp_link.cpp
@@ -12,4 +11,5 @@ icam_rig_library(rig_transport
   capture.cpp
 )
 find_package(Threads REQUIRED)
-target_link_libraries(rig_transport PUBLIC PkgConfig::SERIALPORT Boost::headers Threads::Threads)
+target_link_libraries(rig_transport PUBLIC PkgConfig::SERIALPORT Boost::headers Threads::Threads
+                      icam_host_termios2)

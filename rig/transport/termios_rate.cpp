@@ -7,7 +7,7 @@
 #include <string>
 #include <utility>
 
-#include "rig/transport/termios2_linux.h"
+#include "target/ports/host/tty_termios2.h"
 #include "rig/transport/transport_error.h"
 
 namespace rig::transport {
@@ -50,7 +50,7 @@ uint32_t read_bit_rate(int fd) {
   }
   if (auto rate = bits_per_s_for(static_cast<unsigned>(cfgetospeed(&t)))) return *rate;
   // BOTHER: the number lives only in termios2.
-  if (uint32_t rate = detail::termios2_output_rate(fd); rate != 0) return rate;
+  if (uint32_t rate = icam::host::termios2_output_rate(fd); rate != 0) return rate;
   throw TransportError(ErrorKind::kIo, "tty speed code " + std::to_string(cfgetospeed(&t)) +
                                            " has no known bit rate");
 }
@@ -68,7 +68,7 @@ void set_bit_rate(int fd, uint32_t bits_per_s) {
     }
     return;
   }
-  if (!detail::termios2_set_rate(fd, bits_per_s)) {
+  if (!icam::host::termios2_set_rate(fd, bits_per_s)) {
     throw TransportError(ErrorKind::kBadSetting,
                          "bit rate " + std::to_string(bits_per_s) + " refused: " + errno_text());
   }

@@ -31,7 +31,7 @@ bool set_tty_bit_rate(int fd, uint32_t bit_rate) {
   if (bit_rate == 0) return false;
   const speed_t speed = to_speed(bit_rate);
   // A rate without a classic code (250000, 750000: SCIP SS rates) goes through termios2.
-  if (speed == 0) return detail::termios2_set_rate(fd, bit_rate);
+  if (speed == 0) return termios2_set_rate(fd, bit_rate);
   termios tio{};
   if (tcgetattr(fd, &tio) != 0) return false;
   cfsetispeed(&tio, speed);
