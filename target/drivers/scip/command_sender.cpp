@@ -10,9 +10,7 @@ void CommandSender::begin(bool broken_line) {
   if (broken_line) bytes_[size_++] = '\n';
 }
 
-bool CommandSender::start(const scip::Command& cmd) {
-  const bool broken = sent_ > 0 && sent_ < size_;
-  begin(broken);
+bool CommandSender::append(const scip::Command& cmd) {
   const size_t n = scip::format_command(cmd, bytes_ + size_, kCapacity - size_);
   if (n == 0) {
     size_ = 0;
@@ -20,6 +18,11 @@ bool CommandSender::start(const scip::Command& cmd) {
   }
   size_ += n;
   return true;
+}
+
+bool CommandSender::start(const scip::Command& cmd) {
+  begin(sent_ > 0 && sent_ < size_);
+  return append(cmd);
 }
 
 void CommandSender::start_empty_line() {
@@ -30,13 +33,7 @@ void CommandSender::start_empty_line() {
 
 bool CommandSender::start_after_empty_line(const scip::Command& cmd) {
   begin(true);
-  const size_t n = scip::format_command(cmd, bytes_ + size_, kCapacity - size_);
-  if (n == 0) {
-    size_ = 0;
-    return false;
-  }
-  size_ += n;
-  return true;
+  return append(cmd);
 }
 
 bool CommandSender::pump(hal::Uart& uart) {

@@ -31,6 +31,8 @@ class CommandSender {
 
  private:
   void begin(bool broken_line);
+  // Formats cmd after what begin() left; on failure the buffer is emptied (nothing to send).
+  bool append(const scip::Command& cmd);
 
   uint8_t bytes_[kCapacity] = {};
   size_t size_ = 0;
