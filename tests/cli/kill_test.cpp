@@ -13,6 +13,8 @@
 #include <string>
 #include <thread>
 
+#include "tests/support/run_folder.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -21,21 +23,9 @@ using namespace std::chrono_literals;
 const fs::path kBenchrig = BENCHRIG_PATH;
 const fs::path kScenario = fs::path(ICAM_SOURCE_DIR) / "fixtures/scenarios/exp1.yaml";
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using icam_test::slurp;
 
-std::vector<nlohmann::json> events(const fs::path& dir) {
-  std::vector<nlohmann::json> out;
-  std::ifstream in(dir / "events.jsonl");
-  std::string line;
-  while (std::getline(in, line))
-    if (!line.empty()) out.push_back(nlohmann::json::parse(line));
-  return out;
-}
+using icam_test::read_events;
 
 pid_t start_run(const fs::path& out) {
   fs::remove_all(out);
@@ -85,7 +75,7 @@ void expect_complete_record(const fs::path& out, const std::string& reason_part)
   const std::string reason = report.value("abort_reason", "");
   EXPECT_NE(reason.find(reason_part), std::string::npos) << "abort_reason: " << reason;
   EXPECT_EQ(reason.find("in progress"), std::string::npos) << "the final report, not an interim one: " << reason;
-  const auto ev = events(out);
+  const auto ev = read_events(out);
   ASSERT_FALSE(ev.empty());
   EXPECT_EQ(ev.front().value("kind", ""), "run_start") << ev.front().dump();
   EXPECT_EQ(ev.back().value("kind", ""), "run_end") << ev.back().dump();
@@ -123,7 +113,7 @@ TEST(Kill, FirmwareSigkillIsReportedAndRecorded) {
   const pid_t pid = start_run(out);
   ASSERT_TRUE(wait_until_flying(out, pid));
   pid_t fw = -1;
-  for (const auto& e : events(out))
+  for (const auto& e : read_events(out))
     if (e.value("kind", "") == "firmware_start") fw = e["pid"].get<pid_t>();
   ASSERT_GT(fw, 0) << "events.jsonl names the firmware's pid";
   kill(fw, SIGKILL);

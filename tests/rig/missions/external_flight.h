@@ -17,6 +17,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/support/run_folder.h"
+
 namespace icam_test {
 
 namespace fs = std::filesystem;
@@ -29,24 +31,6 @@ struct Flight {
   std::vector<std::string> firmware_argv;  // what was started (icam-host first)
   fs::path out;
 };
-
-inline std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-inline nlohmann::json read_json(const fs::path& p) { return nlohmann::json::parse(slurp(p)); }
-
-inline std::vector<nlohmann::json> read_events(const fs::path& dir) {
-  std::vector<nlohmann::json> out;
-  std::ifstream in(dir / "events.jsonl");
-  std::string line;
-  while (std::getline(in, line))
-    if (!line.empty()) out.push_back(nlohmann::json::parse(line));
-  return out;
-}
 
 inline pid_t spawn(const std::vector<std::string>& argv, int stdout_fd, const fs::path& stderr_file) {
   const pid_t pid = fork();

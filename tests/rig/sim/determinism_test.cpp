@@ -11,6 +11,7 @@
 #include <string>
 
 #include "tests/rig/transport/pcapng_reader.h"
+#include "tests/support/run_folder.h"
 
 namespace {
 
@@ -18,12 +19,7 @@ namespace fs = std::filesystem;
 using rig::transport::testing::le16;
 using rig::transport::testing::read_pcapng;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using icam_test::slurp;
 
 fs::path run_room(const std::string& name, int seed) {
   const fs::path out = fs::path(ICAM_BINARY_DIR) / "determinism_runs" / name;
