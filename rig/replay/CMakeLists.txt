@@ -9,6 +9,7 @@ icam_rig_library(rig_replay
   reference_path.cpp
   replay.cpp
   replay_outputs.cpp
+  scip_step_map.cpp
 )
-target_link_libraries(rig_replay PUBLIC icam_target_slam icam_target_heading rig_report
+target_link_libraries(rig_replay PUBLIC icam_target_slam icam_target_heading rig_report rig_devices_hokuyo
   nlohmann_json::nlohmann_json ZLIB::ZLIB)

@@ -39,36 +39,6 @@ icam::slam::MotionPrior odometry_prior(const LogPose& from, const LogPose& to, f
                                  static_cast<float>(s * fwd_m + c * left_m)};
 }
 
-struct ScanBuffer {
-  std::vector<uint16_t> range_mm;
-  icam::slam::Scan scan;
-};
-
-void convert(const LaserMessage& m, const ReplayOptions& o, ScanBuffer& b, ReplayResult& r) {
-  const std::size_t n = m.ranges_m.size();
-  const std::size_t kept = std::min<std::size_t>(n, icam::slam::kFullScanPoints);  // the estimators' own capacity
-  if (kept < n) ++r.scans_truncated;
-  b.range_mm.resize(kept);
-  for (std::size_t i = 0; i < kept; ++i) {
-    const double v = m.ranges_m[i];
-    const double mm = std::round(v * kMillimetresPerMetre);
-    const bool no_return = v >= o.no_return_m || v < o.min_range_m ||
-                           mm > static_cast<double>(std::numeric_limits<uint16_t>::max());
-    b.range_mm[i] = no_return ? kNoReturn : static_cast<uint16_t>(mm);
-    if (no_return) ++r.beams_no_return;
-  }
-  r.beams += n;
-  const double divisions = o.spacing == BeamSpacing::kFullSpan ? static_cast<double>(n > 1 ? n - 1 : 1)
-                                                               : static_cast<double>(n);
-  b.scan.range_mm = b.range_mm.data();
-  b.scan.count = static_cast<uint16_t>(kept);
-  b.scan.angle_first_rad = static_cast<float>(-o.fov_rad / 2.0);
-  b.scan.angle_step_rad = static_cast<float>(o.fov_rad / divisions);
-  b.scan.range_min_mm = static_cast<uint16_t>(std::max(1.0, std::round(o.min_range_m * kMillimetresPerMetre)));
-  b.scan.range_max_mm = static_cast<uint16_t>(
-      std::min(65535.0, std::round(o.no_return_m * kMillimetresPerMetre)));
-}
-
 struct ParamEntry {
   const char* name;
   float* (*slam_field)(icam::slam::SlamParams&);
@@ -104,6 +74,37 @@ const ParamEntry kParams[] = {
 
 }  // namespace
 
+double beam_first_angle_rad(const ReplayOptions& o) { return -o.fov_rad / 2.0; }
+
+double beam_step_rad(std::size_t n, const ReplayOptions& o) {
+  const double divisions = o.spacing == BeamSpacing::kFullSpan ? static_cast<double>(n > 1 ? n - 1 : 1)
+                                                               : static_cast<double>(n);
+  return o.fov_rad / divisions;
+}
+
+void convert_scan(const LaserMessage& m, const ReplayOptions& o, ConvertedScan& b) {
+  const std::size_t n = m.ranges_m.size();
+  const std::size_t kept = std::min<std::size_t>(n, icam::slam::kFullScanPoints);  // the estimators' own capacity
+  b.truncated = kept < n;
+  b.no_return = 0;
+  b.range_mm.resize(kept);
+  for (std::size_t i = 0; i < kept; ++i) {
+    const double v = m.ranges_m[i];
+    const double mm = std::round(v * kMillimetresPerMetre);
+    const bool no_return = v >= o.no_return_m || v < o.min_range_m ||
+                           mm > static_cast<double>(std::numeric_limits<uint16_t>::max());
+    b.range_mm[i] = no_return ? kNoReturn : static_cast<uint16_t>(mm);
+    if (no_return) ++b.no_return;
+  }
+  b.scan.range_mm = b.range_mm.data();
+  b.scan.count = static_cast<uint16_t>(kept);
+  b.scan.angle_first_rad = static_cast<float>(beam_first_angle_rad(o));
+  b.scan.angle_step_rad = static_cast<float>(beam_step_rad(n, o));
+  b.scan.range_min_mm = static_cast<uint16_t>(std::max(1.0, std::round(o.min_range_m * kMillimetresPerMetre)));
+  b.scan.range_max_mm = static_cast<uint16_t>(
+      std::min(65535.0, std::round(o.no_return_m * kMillimetresPerMetre)));
+}
+
 void set_param(ReplayOptions& o, const std::string& name, double value) {
   if (name == "heading_rate_gain") {
     o.heading_rate_gain = value;
@@ -130,6 +131,23 @@ void set_param(ReplayOptions& o, const std::string& name, double value) {
     return;
   }
   throw std::invalid_argument("unknown parameter '" + name + "' (known: slam.*, heading.*; see --help)");
+}
+
+double get_param(const ReplayOptions& o, const std::string& name) {
+  if (name == "heading_rate_gain") return o.heading_rate_gain;
+  if (name == "heading_rate_decay") return o.heading_rate_decay;
+  if (name == "map_period_s") return o.map_period_s;
+  if (name == "prediction") return o.slam.prediction == icam::slam::Prediction::kZeroMotion ? 0.0 : 1.0;
+  ReplayOptions copy = o;  // the table's accessors take a mutable struct
+  for (const ParamEntry& e : kParams) {
+    if (name != e.name) continue;
+    double v = 0.0;
+    if (e.slam_field) v = *e.slam_field(copy.slam);
+    if (e.heading_field) v = *e.heading_field(copy.heading);
+    if (e.slam_count) v = *e.slam_count(copy.slam);
+    return e.degrees ? v * 180.0 / M_PI : v;
+  }
+  throw std::invalid_argument("unknown parameter '" + name + "'");
 }
 
 std::vector<std::string> param_names() {
@@ -164,45 +182,54 @@ ReplayOptions real_log_options() {
   return o;
 }
 
+ScanClock scan_clock(const CarmenLog& log, const ReplayOptions& o) {
+  ScanClock c;
+  c.nominal = o.forced_scan_period_s.has_value() || !clock_usable(log, o.max_clock_step_s);
+  c.period_s = o.forced_scan_period_s.value_or(o.nominal_scan_period_s);
+  c.t_s.resize(log.scans.size());
+  const double t0 = log.scans.empty() ? 0.0 : log.scans.front().ipc_timestamp_s;
+  for (std::size_t i = 0; i < log.scans.size(); ++i)
+    c.t_s[i] = c.nominal ? static_cast<double>(i) * c.period_s : log.scans[i].ipc_timestamp_s - t0;
+  return c;
+}
+
+std::optional<ReplayStart> find_start(const CarmenLog& log, const ReplayOptions& o) {
+  // Heap: the firmware objects are sized for the board's static RAM (tens of kB each).
+  auto initial = std::make_unique<icam::heading::StandaloneHeadingEstimator<>>(o.initial_heading);
+  ConvertedScan buf;
+  for (std::size_t i = 0; i < log.scans.size() && i < o.max_start_scans; ++i) {
+    convert_scan(log.scans[i], o, buf);
+    initial->reset(0.0f);
+    const auto h = initial->update(buf.scan);
+    if (h.valid) return ReplayStart{i, h.yaw_rad};
+  }
+  return std::nullopt;
+}
+
 ReplayResult replay_offline(const CarmenLog& log, const ReplayOptions& o) {
   ReplayResult r;
   r.scans = log.scans.size();
   if (log.scans.empty()) return r;
 
-  r.nominal_clock = o.forced_scan_period_s.has_value() || !clock_usable(log, o.max_clock_step_s);
-  r.scan_period_s = o.forced_scan_period_s.value_or(o.nominal_scan_period_s);
-  const double t0 = log.scans.front().ipc_timestamp_s;
+  const ScanClock clock = scan_clock(log, o);
+  r.nominal_clock = clock.nominal;
+  r.scan_period_s = clock.period_s;
   auto stamp_ms = [&](std::size_t i) {
-    const double s = r.nominal_clock ? static_cast<double>(i) * r.scan_period_s
-                                     : log.scans[i].ipc_timestamp_s - t0;
     // The firmware's millisecond clock wraps at 2^32 ms (49 days); logs are shorter.
-    return static_cast<uint32_t>(static_cast<uint64_t>(std::llround(s * kMillimetresPerMetre)));
+    return static_cast<uint32_t>(static_cast<uint64_t>(std::llround(clock.t_s[i] * kMillimetresPerMetre)));
   };
-  auto clock_s = [&](std::size_t i) {
-    return r.nominal_clock ? static_cast<double>(i) * r.scan_period_s : log.scans[i].ipc_timestamp_s - t0;
-  };
-
-  // Heap: the firmware objects are sized for the board's static RAM (tens of kB each).
-  auto initial = std::make_unique<icam::heading::StandaloneHeadingEstimator<>>(o.initial_heading);
-  auto heading = std::make_unique<icam::heading::StandaloneHeadingEstimator<>>(o.heading);
-  auto slam = std::make_unique<icam::slam::StandaloneOrthoSlam<>>(o.slam);
-  ScanBuffer buf;
+  auto clock_s = [&](std::size_t i) { return clock.t_s[i]; };
 
   // The start: the first scan whose walls give the building's axes.
-  std::size_t i = 0;
-  for (; i < log.scans.size() && i < o.max_start_scans; ++i) {
-    ReplayResult scratch;
-    convert(log.scans[i], o, buf, scratch);
-    initial->reset(0.0f);
-    const auto h = initial->update(buf.scan);
-    if (h.valid) {
-      r.started = true;
-      r.initial_yaw_rad = h.yaw_rad;
-      break;
-    }
-  }
-  if (!r.started) return r;
+  const std::optional<ReplayStart> start = find_start(log, o);
+  if (!start) return r;
+  r.started = true;
+  r.initial_yaw_rad = start->yaw_rad;
+  std::size_t i = start->scan;
   r.start_scan = i;
+  auto heading = std::make_unique<icam::heading::StandaloneHeadingEstimator<>>(o.heading);
+  auto slam = std::make_unique<icam::slam::StandaloneOrthoSlam<>>(o.slam);
+  ConvertedScan buf;
   heading->reset(static_cast<float>(r.initial_yaw_rad));
   slam->reset(icam::slam::Pose2{0.0f, 0.0f, static_cast<float>(r.initial_yaw_rad)});
 
@@ -211,7 +238,10 @@ ReplayResult replay_offline(const CarmenLog& log, const ReplayOptions& o) {
   double yaw_rate_radps = 0.0;
   for (; i < log.scans.size(); ++i) {
     const LaserMessage& m = log.scans[i];
-    convert(m, o, buf, r);
+    convert_scan(m, o, buf);
+    r.beams += m.ranges_m.size();
+    r.beams_no_return += buf.no_return;
+    r.scans_truncated += buf.truncated ? 1 : 0;
     buf.scan.stamp_ms = stamp_ms(i);
 
     const auto step_start = std::chrono::steady_clock::now();

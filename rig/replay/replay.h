@@ -29,6 +29,7 @@
 #include "rig/replay/se2.h"
 #include "target/heading/heading_params.h"
 #include "target/slam/map_line.h"
+#include "target/slam/scan.h"
 #include "target/slam/slam_params.h"
 
 namespace rig::replay {
@@ -126,5 +127,38 @@ std::vector<std::string> param_names();
 ReplayOptions real_log_options();
 
 ReplayResult replay_offline(const CarmenLog& log, const ReplayOptions& options);
+
+// The replay's clock: each scan's time [s] from the first scan, the log's ipc_timestamp, or
+// the nominal period when the log's clock is unusable (or a period is forced).
+struct ScanClock {
+  std::vector<double> t_s;  // per scan
+  bool nominal = false;
+  double period_s = 0.0;    // the nominal period (when nominal)
+};
+ScanClock scan_clock(const CarmenLog& log, const ReplayOptions& options);
+
+// The start: the first scan (within max_start_scans) whose walls give the building's axes,
+// searched over the whole 90° (initial_heading), and that rotation. nullopt: none did.
+struct ReplayStart {
+  std::size_t scan = 0;
+  double yaw_rad = 0.0;
+};
+std::optional<ReplayStart> find_start(const CarmenLog& log, const ReplayOptions& options);
+
+// A logged scan as the firmware's Scan (the offline replay's conversion: ranges to mm, no
+// returns to the error code 0, the beam geometry). The buffer owns the ranges.
+struct ConvertedScan {
+  std::vector<uint16_t> range_mm;
+  icam::slam::Scan scan;
+  std::size_t no_return = 0;
+  bool truncated = false;
+};
+void convert_scan(const LaserMessage& m, const ReplayOptions& options, ConvertedScan& out);
+// The angle of beam 0 and the angle between beams [rad] for a scan of n beams.
+double beam_first_angle_rad(const ReplayOptions& options);
+double beam_step_rad(std::size_t beams, const ReplayOptions& options);
+
+// The current value of a parameter set_param knows (in its units: degrees for *_deg).
+double get_param(const ReplayOptions& options, const std::string& name);
 
 }  // namespace rig::replay

@@ -16,6 +16,7 @@
 #include "target/apps/slam_board.h"
 #include "target/ports/host/fd_uart.h"
 #include "target/ports/host/memory_uart.h"
+#include "target/ports/host/param_overrides.h"
 #include "target/ports/host/settable_clock.h"
 #include "target/ports/host/tty.h"
 #include "target/ports/host/udp_socket.h"
@@ -28,6 +29,7 @@ constexpr int kExitOk = 0;
 constexpr int kExitUsage = 2;
 constexpr int kExitFault = 3;
 constexpr int kLockstepWaitMs = 10000;  // ms: the rig's bytes must arrive within this
+constexpr int kMaxParams = 64;          // --param options kept (the tables hold about 35 names)
 
 volatile sig_atomic_t g_stop = 0;
 void on_signal(int) { g_stop = 1; }
@@ -57,6 +59,10 @@ const char kUsage[] =
     "  --speed-mps X         speed along the wall (default 0.3)\n"
     "  --return-radius-m X   the loop is closed within this of the start (default 1.0)\n"
     "  --mission-time-s X    end the mission after this flight time (default: at loop closure)\n"
+    "  --param NAME=VALUE    set a SLAM board parameter (repeatable): slam.* and heading.* fields by\n"
+    "                        name, angles as *_deg, prediction 0|1, initial_yaw_deg (the known\n"
+    "                        start heading); benchrig replay --through-wire passes its\n"
+    "                        real-log parameters this way\n"
     "  --lockstep FD         run in lockstep with the rig over the inherited fd FD\n"
     "                        (protocol/lockstep/README.md); otherwise wall clock\n"
     "  --help                this text\n"
@@ -74,6 +80,8 @@ struct Options {
   int lockstep_fd = -1;
   float altitude_m = -1.0f, wall_distance_m = -1.0f, speed_mps = -1.0f, return_radius_m = -1.0f;
   float mission_time_s = -1.0f;
+  const char* params[kMaxParams] = {};
+  int param_count = 0;
 };
 
 bool parse_metres(const char* s, float lo, float hi, float* out) {
@@ -131,6 +139,15 @@ int parse(int argc, char** argv, Options* o) {
       if (!parse_metres(v, 0.2f, 5.0f, &o->return_radius_m)) return usage_error("--return-radius-m must be 0.2..5, not", v);
     } else if (strcmp(a, "--mission-time-s") == 0) {
       if (!parse_metres(v, 1.0f, 36000.0f, &o->mission_time_s)) return usage_error("--mission-time-s must be 1..36000, not", v);
+    } else if (strcmp(a, "--param") == 0) {
+      if (o->param_count >= kMaxParams) return usage_error("too many --param options", v);
+      icam::apps::SlamBoardParams probe;
+      const icam::host::ParamError e = icam::host::apply_param(v, &probe);
+      if (e != icam::host::ParamError::kNone) {
+        fprintf(stderr, "icam-host: --param %s: %s\n", v, icam::host::describe(e));
+        return kExitUsage;
+      }
+      o->params[o->param_count++] = v;
     } else if (strcmp(a, "--lockstep") == 0) {
       if (!parse_u32(v, &n) || n > 65535) return usage_error("--lockstep needs a file descriptor number, not", v);
       o->lockstep_fd = static_cast<int>(n);
@@ -379,6 +396,7 @@ int main(int argc, char** argv) {
   // The laser tty's rate is the one the client keeps: an RS-232 sensor found at another is
   // moved to it with SS (a USB model ignores it).
   slam_params.laser.bit_rate_bps = o.laser_baud;
+  for (int i = 0; i < o.param_count; ++i) icam::host::apply_param(o.params[i], &slam_params);  // checked in parse()
   static icam::apps::NavBoardParams nav_params;
   if (o.altitude_m > 0) nav_params.follow.cruise_altitude_m = o.altitude_m;
   if (o.wall_distance_m > 0) nav_params.follow.wall_distance_m = o.wall_distance_m;
