@@ -12,6 +12,7 @@
 #include "rig/cli/exit_codes.h"
 #include "rig/replay/gz_file.h"
 #include "rig/replay/replay_outputs.h"
+#include "rig/replay/through_wire.h"
 
 namespace rig::cli {
 namespace {
@@ -45,6 +46,10 @@ Command add_replay_command(CLI::App& app) {
     bool heading_only = false;
     bool quiet = false;
     bool corrected = false;
+    bool through_wire = false;
+    std::string wire_model = "utm-30lx";
+    std::size_t max_scans = 0;
+    std::string icam_host;
     std::string spacing = "n-1";
     std::optional<double> scan_period_ms;
     rig::replay::ReplayOptions options = rig::replay::real_log_options();
@@ -65,6 +70,13 @@ Command add_replay_command(CLI::App& app) {
   cmd->add_flag("--odometry-heading-only", a->heading_only,
                 "with --odometry: the yaw change only, no position prior (the earlier --odometry)");
   cmd->add_flag("--quiet", a->quiet, "no summary on stdout");
+  cmd->add_flag("--through-wire", a->through_wire,
+                "serve the logged ranges from the Hokuyo twin over SCIP to icam-host (spawned over ptys, "
+                "lockstep) and score the SLAM board's telemetry poses (rig/replay/README.md)");
+  cmd->add_option("--wire-model", a->wire_model, "with --through-wire: the twin's model (utm-30lx: 0.25 deg steps)")
+      ->check(CLI::IsMember({"utm-30lx", "urg-04lx"}));
+  cmd->add_option("--max-scans", a->max_scans, "with --through-wire: only this many scans from the start (0: all)");
+  cmd->add_option("--icam-host", a->icam_host, "with --through-wire: the firmware host build (default: beside benchrig)");
   cmd->add_option("--beam-spacing", a->spacing,
                   "n-1: beam i at -90 + i*180/(n-1) deg (the from-bag files, default); n: 180/n (classic CARMEN readers)")
       ->check(CLI::IsMember({"n-1", "n"}));
@@ -105,14 +117,32 @@ Command add_replay_command(CLI::App& app) {
             o.spacing = a->spacing == "n" ? rig::replay::BeamSpacing::kClassicCarmen
                                           : rig::replay::BeamSpacing::kFullSpan;
             if (a->scan_period_ms) o.forced_scan_period_s = *a->scan_period_ms / 1000.0;
+            const std::filesystem::path out = a->out.empty() ? default_replay_dir(a->log) : std::filesystem::path(a->out);
+            rig::replay::Replayer replayer;
+            if (a->through_wire) {
+              // What the board computes: no learnt yaw rate (its prediction is the vehicle's yaw
+              // change), no position prior (the UAV has no odometry).
+              o.heading_rate_gain = 0.0;
+              o.odometry_position_prior = false;
+              rig::replay::WireOptions w;
+              w.icam_host = a->icam_host;
+              w.ports_dir = out / "ports";
+              w.model = a->wire_model;
+              w.max_scans = a->max_scans;
+              w.progress = !a->quiet;
+              replayer = [w](const rig::replay::CarmenLog& log, const rig::replay::ReplayOptions& opt,
+                             nlohmann::ordered_json* wire) { return rig::replay::replay_through_wire(log, opt, w, wire); };
+            }
             rig::replay::ReplayRun run;
             try {
-              run = rig::replay::run_replay(a->log, a->relations, o, a->corrected);
+              run = rig::replay::run_replay(a->log, a->relations, o, a->corrected, replayer);
             } catch (const rig::replay::LogReadError& e) {
               std::cerr << "benchrig replay: " << e.what() << "\n";
               return kBadInput;
+            } catch (const std::exception& e) {
+              std::cerr << "benchrig replay: through the wire: " << e.what() << "\n";
+              return kRigFault;
             }
-            const std::filesystem::path out = a->out.empty() ? default_replay_dir(a->log) : std::filesystem::path(a->out);
             rig::replay::write_replay_outputs(out, run);
             for (const auto& e : run.log.errors) std::cerr << a->log << ": " << rig::replay::describe(e) << "\n";
             for (const auto& e : run.relation_errors)
@@ -131,6 +161,17 @@ Command add_replay_command(CLI::App& app) {
                             << " m), rot error " << fixed(*s.rot_error_mean_deg, 2) << " deg";
                 std::cout << "\n";
               }
+              if (run.score_interpolated && run.score_interpolated->trans_error_mean_m) {
+                const auto& s = *run.score_interpolated;
+                std::cout << "  board poses interpolated at every scan: " << s.covered << " covered, trans error "
+                          << fixed(*s.trans_error_mean_m, 3) << " +- " << fixed(*s.trans_error_std_m, 3)
+                          << " m (median " << fixed(*s.trans_error_median_m, 3) << " m), rot error "
+                          << fixed(*s.rot_error_mean_deg, 2) << " deg\n";
+              }
+              if (run.through_wire)
+                std::cout << "  through the wire: " << run.wire.value("logged_scans_shown", 0) << " of "
+                          << run.wire.value("scans_in_range", 0) << " logged scans reached the board, "
+                          << run.wire.value("poses_matched", 0) << " poses\n";
               if (run.reference)
                 std::cout << "  longest straight run: mapped " << fixed(run.reference->mapped_length_m, 1) << " m of "
                           << fixed(run.reference->run.reference_length_m, 1) << " m (ratio "

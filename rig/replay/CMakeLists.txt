@@ -13,3 +13,8 @@ icam_rig_library(rig_replay
 )
 target_link_libraries(rig_replay PUBLIC icam_target_slam icam_target_heading rig_report rig_devices_hokuyo
   nlohmann_json::nlohmann_json ZLIB::ZLIB)
+
+# --through-wire: the logged scans served by the Hokuyo twin over SCIP to icam-host in
+# lockstep (rig/sim's wires, child process and lockstep master).
+icam_rig_library(rig_replay_wire log_scan_server.cpp through_wire.cpp)
+target_link_libraries(rig_replay_wire PUBLIC rig_replay rig_sim)

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "rig/replay/gz_file.h"
+#include "rig/replay/pose_interpolation.h"
 #include "rig/report/atomic_file.h"
 #include "rig/report/map_svg.h"
 
@@ -44,7 +45,7 @@ std::vector<Se2> align_to_first(const std::vector<Se2>& reference, const Se2& es
 }
 
 ReplayRun run_replay(const std::string& log_file, const std::optional<std::string>& relations_file,
-                     const ReplayOptions& options, bool corrected_poses) {
+                     const ReplayOptions& options, bool corrected_poses, const Replayer& replayer) {
   ReplayRun run;
   run.log_file = log_file;
   run.relations_file = relations_file;
@@ -56,7 +57,8 @@ ReplayRun run_replay(const std::string& log_file, const std::optional<std::strin
     relations = std::move(rf.relations);
     run.relation_errors = std::move(rf.errors);
   }
-  run.result = replay_offline(run.log, options);
+  run.through_wire = static_cast<bool>(replayer);
+  run.result = replayer ? replayer(run.log, options, &run.wire) : replay_offline(run.log, options);
   if (relations_file) {
     std::vector<TimedPose> poses;
     poses.reserve(run.result.estimates.size());
@@ -64,6 +66,12 @@ ReplayRun run_replay(const std::string& log_file, const std::optional<std::strin
     // Scan order is time order in a usable clock; sort anyway (the score needs it).
     std::sort(poses.begin(), poses.end(), [](const TimedPose& a, const TimedPose& b) { return a.t_s < b.t_s; });
     run.score = score_relations(poses, relations);
+    if (run.through_wire && !run.result.estimates.empty()) {
+      std::vector<double> times;
+      for (std::size_t i = run.result.start_scan; i < run.log.scans.size(); ++i)
+        times.push_back(run.log.scans[i].ipc_timestamp_s);
+      run.score_interpolated = score_relations(interpolate_poses(poses, times), relations);
+    }
   }
   if (corrected_poses && !run.result.estimates.empty()) {
     std::vector<Se2> ref, est;
@@ -92,6 +100,15 @@ Json replay_report_json(const ReplayRun& run) {
   metrics["rot_error_std_deg"] = s ? opt(s->rot_error_std_deg) : Json(nullptr);
   metrics["relations"] = s ? Json(s->relations) : Json(nullptr);
   metrics["relations_scored"] = s ? Json(s->covered) : Json(nullptr);
+  if (run.score_interpolated) {
+    const Score& si = *run.score_interpolated;
+    metrics["interpolated"] = Json{{"what", "the board's poses interpolated at every logged scan's time"},
+                                   {"trans_error_mean_m", opt(si.trans_error_mean_m)},
+                                   {"trans_error_std_m", opt(si.trans_error_std_m)},
+                                   {"trans_error_median_m", opt(si.trans_error_median_m)},
+                                   {"rot_error_mean_deg", opt(si.rot_error_mean_deg)},
+                                   {"relations_covered", si.relations_covered}};
+  }
   metrics["scans"] = r.scans;
   metrics["slam_steps"] = r.slam_steps;
   metrics["map_lines"] = r.map.size();
@@ -104,6 +121,12 @@ Json replay_report_json(const ReplayRun& run) {
   metrics["estimated_path_length_m"] = path_length_m(est);
   metrics["run_time_s"] = r.run_time_s;
   metrics["slam_step_us_max"] = r.step_us_max;
+  if (run.through_wire) {
+    // Not seen from outside the board: its telemetry carries the pose, not these.
+    metrics["x_constrained_share"] = nullptr;
+    metrics["y_constrained_share"] = nullptr;
+    metrics["slam_step_us_max"] = nullptr;
+  }
   if (run.reference) {
     const ReferenceComparison& c = *run.reference;
     metrics["reference_run_length_m"] = c.run.reference_length_m;
@@ -115,7 +138,7 @@ Json replay_report_json(const ReplayRun& run) {
   Json j;
   j["log"] = run.log_file;
   j["relations"] = run.relations_file ? Json(*run.relations_file) : Json(nullptr);
-  j["mode"] = "offline";
+  j["mode"] = run.through_wire ? "through-wire" : "offline";
   j["odometry"] = o.use_odometry;
   j["odometry_position_prior"] = o.use_odometry && o.odometry_position_prior;
   j["started"] = r.started;
@@ -127,6 +150,7 @@ Json replay_report_json(const ReplayRun& run) {
                               {"reference_length_m", c.run.reference_length_m},
                               {"mapped_length_m", c.mapped_length_m}};
   }
+  if (run.through_wire) j["wire"] = run.wire;
   j["counters"] = Json{{"start_scan", r.start_scan},
                        {"initial_yaw_deg", r.initial_yaw_rad * kDegPerRad},
                        {"heading_valid", r.heading_valid},
@@ -202,10 +226,14 @@ void write_replay_outputs(const std::filesystem::path& folder, const ReplayRun& 
   }
   rig::report::MapSvgOptions svg;
   svg.pixels_per_m = 20.0;
-  svg.title = "replay " + std::filesystem::path(run.log_file).filename().string() +
+  svg.title = std::string(run.through_wire ? "replay through the wire " : "replay ") +
+              std::filesystem::path(run.log_file).filename().string() +
               (!run.options.use_odometry                 ? " (no odometry)"
                : run.options.odometry_position_prior ? " (odometry prior)"
                                                      : " (odometry heading prior)");
+  if (run.score_interpolated && run.score_interpolated->trans_error_mean_m)
+    svg.caption.push_back("interpolated at every scan: trans " + num(*run.score_interpolated->trans_error_mean_m) +
+                          " m, covered " + num(run.score_interpolated->relations_covered));
   if (run.score && run.score->trans_error_mean_m)
     svg.caption.push_back("relations: trans " + num(*run.score->trans_error_mean_m) + " +- " +
                           num(*run.score->trans_error_std_m) + " m, rot " +

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,17 +30,26 @@ struct ReplayRun {
   CarmenLog log;
   ReplayResult result;
   std::optional<Score> score;                     // with relations
+  // --through-wire: the board's poses interpolated at every logged scan's time in the run.
+  std::optional<Score> score_interpolated;
   std::vector<LogError> relation_errors;
   std::optional<ReferenceComparison> reference;   // with corrected poses
   std::vector<Se2> reference_path;                // in the estimate's frame (for the figure)
+  // --through-wire: the byte path's figures (through_wire.h); empty object offline.
+  nlohmann::ordered_json wire = nlohmann::ordered_json::object();
+  bool through_wire = false;
 };
+
+// What replays the log: offline (replay_offline) unless a caller hands in another (the
+// through-wire replay lives in its own library). It may fill the wire figures.
+using Replayer = std::function<ReplayResult(const CarmenLog&, const ReplayOptions&, nlohmann::ordered_json* wire)>;
 
 nlohmann::ordered_json replay_report_json(const ReplayRun& run);
 
 // Reads the log (and the relations), replays it, scores it. With corrected_poses the FLASER's
 // x y theta are taken as the reference path. Throws LogReadError when a file cannot be read.
 ReplayRun run_replay(const std::string& log_file, const std::optional<std::string>& relations_file,
-                     const ReplayOptions& options, bool corrected_poses);
+                     const ReplayOptions& options, bool corrected_poses, const Replayer& replayer = {});
 
 // Writes report.json, map.svg and path.csv into folder (created if missing).
 void write_replay_outputs(const std::filesystem::path& folder, const ReplayRun& run);

@@ -15,6 +15,14 @@ extern char** environ;
 
 namespace rig::sim {
 
+std::filesystem::path default_icam_host() {
+  std::error_code ec;
+  const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) return "icam-host";
+  return self.parent_path().parent_path().parent_path() / "target" / "ports" / "host" / "icam-host";
+}
+
+
 namespace {
 std::string describe(int status) {
   if (WIFEXITED(status)) return "exit " + std::to_string(WEXITSTATUS(status));

@@ -3,11 +3,16 @@
 #pragma once
 #include <sys/types.h>
 
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace rig::sim {
+
+// The host build beside this program in the build tree (build/rig/cli/benchrig and
+// build/target/ports/host/icam-host); "icam-host" (the PATH) when /proc/self/exe is unreadable.
+std::filesystem::path default_icam_host();
 
 class ChildProcess {
  public:

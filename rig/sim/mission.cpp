@@ -60,14 +60,6 @@ constexpr double kProgressPeriodS = 1.0;    // s of wall time between progress l
 constexpr double kPartialReportPeriodS = 5.0;  // s of simulated time between interim reports
 constexpr int kMaintainPeriods = 10;           // wall clock: check the ports every this many periods
 
-std::filesystem::path default_icam_host() {
-  std::error_code ec;
-  const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (ec) return "icam-host";
-  // The build tree: build/rig/cli/benchrig and build/target/ports/host/icam-host.
-  return self.parent_path().parent_path().parent_path() / "target" / "ports" / "host" / "icam-host";
-}
-
 report::FloorPlan floor_plan(const world::World& w) {
   report::FloorPlan plan;
   for (const auto& wall : w.walls)
