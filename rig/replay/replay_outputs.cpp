@@ -162,6 +162,13 @@ Json replay_report_json(const ReplayRun& run) {
                        {"beams", r.beams},
                        {"beams_no_return", r.beams_no_return},
                        {"scans_truncated", r.scans_truncated}};
+  if (run.through_wire) {
+    // Inside the board: not on its telemetry. heading_valid counts poses of quality > 0
+    // (a valid heading while the laser is healthy).
+    for (const char* k : {"x_constrained", "y_constrained", "scratch_full_steps", "map_full", "lines_dropped_full",
+                          "beams_no_return", "scans_truncated"})
+      j["counters"][k] = nullptr;
+  }
   j["clock"] = r.nominal_clock ? Json{{"source", "nominal"}, {"scan_period_s", r.scan_period_s}}
                                : Json{{"source", "log ipc_timestamp"}};
   const CarmenLog& log = run.log;

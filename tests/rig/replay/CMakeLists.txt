@@ -12,3 +12,19 @@ icam_test(rig_replay_test
   LIBS rig_replay
   LABELS datasets
   TIMEOUT 170)
+
+# --through-wire's pieces, fast and without the datasets: the SICK -> SCIP step map on
+# hand-worked vectors, the logged scans as the twin's world, icam-host's --param.
+icam_test(rig_replay_wire_unit_test
+  SOURCES
+    scip_step_map_test.cpp
+    log_scan_server_test.cpp
+    wire_params_test.cpp
+  LIBS rig_replay_wire icam_port_host
+  LABELS rig)
+
+# ACES through the wire: benchrig replay --through-wire spawning icam-host (about 20 s on an
+# idle 2-core machine), a regression guard on what it measured (rig/replay/README.md).
+find_package(nlohmann_json REQUIRED)
+icam_test(rig_replay_wire_test SOURCES through_wire_test.cpp LIBS nlohmann_json::nlohmann_json LABELS datasets TIMEOUT 240)
+add_dependencies(rig_replay_wire_test benchrig icam-host)

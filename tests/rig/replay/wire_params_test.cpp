@@ -1,0 +1,69 @@
+// icam-host's --param (target/ports/host/param_overrides): what each name sets, the errors
+// for bad text, and that the board accepts every SLAM and heading parameter the replay has,
+// so `--through-wire` runs the board on the offline replay's parameters.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "rig/replay/replay.h"
+#include "target/ports/host/param_overrides.h"
+
+namespace {
+
+using icam::host::apply_param;
+using icam::host::ParamError;
+
+TEST(HostParams, SetsTheNamedFieldInItsUnits) {
+  icam::apps::SlamBoardParams p;
+  EXPECT_EQ(apply_param("slam.line_min_length_m=0.5", &p), ParamError::kNone);
+  EXPECT_FLOAT_EQ(p.slam.line_min_length_m, 0.5f);
+  EXPECT_EQ(apply_param("slam.line_min_points=10", &p), ParamError::kNone);
+  EXPECT_EQ(p.slam.line_min_points, 10);
+  EXPECT_EQ(apply_param("slam.min_incidence_deg=90", &p), ParamError::kNone);
+  EXPECT_NEAR(p.slam.min_incidence_rad, M_PI / 2.0, 1e-6);
+  EXPECT_EQ(apply_param("heading.track_window_deg=45", &p), ParamError::kNone);
+  EXPECT_NEAR(p.heading.track_window_rad, M_PI / 4.0, 1e-6);
+  EXPECT_EQ(apply_param("prediction=0", &p), ParamError::kNone);
+  EXPECT_EQ(p.slam.prediction, icam::slam::Prediction::kZeroMotion);
+  EXPECT_EQ(apply_param("initial_yaw_deg=-180", &p), ParamError::kNone);
+  EXPECT_NEAR(p.initial_yaw_rad, -M_PI, 1e-6);
+}
+
+TEST(HostParams, BadTextIsRefusedAndChangesNothing) {
+  icam::apps::SlamBoardParams p;
+  const icam::apps::SlamBoardParams before = p;
+  EXPECT_EQ(apply_param("slam.max_range_used_m", &p), ParamError::kNoEquals);
+  EXPECT_EQ(apply_param("slam.max_range_used=3", &p), ParamError::kUnknownName);
+  EXPECT_EQ(apply_param("=3", &p), ParamError::kUnknownName);
+  EXPECT_EQ(apply_param("slam.max_range_used_m=3m", &p), ParamError::kBadNumber);
+  EXPECT_EQ(apply_param("slam.max_range_used_m=", &p), ParamError::kBadNumber);
+  EXPECT_EQ(apply_param("slam.max_range_used_m=nan", &p), ParamError::kBadNumber);
+  EXPECT_EQ(apply_param("slam.line_min_points=1.5", &p), ParamError::kOutOfRange);
+  EXPECT_EQ(apply_param("slam.line_min_points=-1", &p), ParamError::kOutOfRange);
+  EXPECT_EQ(apply_param("prediction=2", &p), ParamError::kOutOfRange);
+  EXPECT_FLOAT_EQ(p.slam.max_range_used_m, before.slam.max_range_used_m);
+  EXPECT_EQ(p.slam.line_min_points, before.slam.line_min_points);
+  EXPECT_EQ(p.slam.prediction, before.slam.prediction);
+}
+
+TEST(HostParams, EveryReplayParameterOfTheBoardIsAccepted) {
+  const rig::replay::ReplayOptions o = rig::replay::real_log_options();
+  for (const std::string& name : rig::replay::param_names()) {
+    if (name == "heading_rate_gain" || name == "heading_rate_decay" || name == "map_period_s") continue;  // rig only
+    icam::apps::SlamBoardParams p;
+    const std::string text = name + "=" + std::to_string(rig::replay::get_param(o, name));
+    EXPECT_EQ(apply_param(text.c_str(), &p), ParamError::kNone) << text;
+  }
+}
+
+TEST(HostParams, TheReplayReadsBackWhatItSet) {
+  rig::replay::ReplayOptions o;
+  rig::replay::set_param(o, "slam.min_incidence_deg", 7.0);
+  EXPECT_NEAR(rig::replay::get_param(o, "slam.min_incidence_deg"), 7.0, 1e-5);
+  rig::replay::set_param(o, "slam.line_min_points", 12);
+  EXPECT_EQ(rig::replay::get_param(o, "slam.line_min_points"), 12.0);
+  EXPECT_THROW(rig::replay::get_param(o, "slam.nope"), std::invalid_argument);
+}
+
+}  // namespace
