@@ -49,6 +49,7 @@ Command add_replay_command(CLI::App& app) {
     bool through_wire = false;
     std::string wire_model = "utm-30lx";
     std::size_t max_scans = 0;
+    bool beam_steps = false;
     std::string icam_host;
     std::string spacing = "n-1";
     std::optional<double> scan_period_ms;
@@ -75,6 +76,9 @@ Command add_replay_command(CLI::App& app) {
                 "lockstep) and score the SLAM board's telemetry poses (rig/replay/README.md)");
   cmd->add_option("--wire-model", a->wire_model, "with --through-wire: the twin's model (utm-30lx: 0.25 deg steps)")
       ->check(CLI::IsMember({"utm-30lx", "urg-04lx"}));
+  cmd->add_flag("--beam-steps", a->beam_steps,
+                "with --through-wire: the board asks the laser for the steps that carry beams at one value a step "
+                "(cluster 1) instead of its UAV configuration (1 deg values)");
   cmd->add_option("--max-scans", a->max_scans, "with --through-wire: only this many scans from the start (0: all)");
   cmd->add_option("--icam-host", a->icam_host, "with --through-wire: the firmware host build (default: beside benchrig)");
   cmd->add_option("--beam-spacing", a->spacing,
@@ -109,6 +113,10 @@ Command add_replay_command(CLI::App& app) {
               }
             }
             o.use_odometry = a->odometry;
+            if (!a->through_wire && (a->beam_steps || a->max_scans > 0 || a->wire_model != "utm-30lx" || !a->icam_host.empty())) {
+              std::cerr << "benchrig replay: --beam-steps, --max-scans, --wire-model and --icam-host need --through-wire\n";
+              return kBadInput;
+            }
             if (a->heading_only && !a->odometry) {
               std::cerr << "benchrig replay: --odometry-heading-only needs --odometry\n";
               return kBadInput;
@@ -129,6 +137,7 @@ Command add_replay_command(CLI::App& app) {
               w.ports_dir = out / "ports";
               w.model = a->wire_model;
               w.max_scans = a->max_scans;
+              w.beam_steps = a->beam_steps;
               w.progress = !a->quiet;
               replayer = [w](const rig::replay::CarmenLog& log, const rig::replay::ReplayOptions& opt,
                              nlohmann::ordered_json* wire) { return rig::replay::replay_through_wire(log, opt, w, wire); };

@@ -133,6 +133,14 @@ ReplayResult replay_through_wire(const CarmenLog& log, const ReplayOptions& o, c
   }
   args.push_back("--param");
   args.push_back("initial_yaw_deg=" + fmt(start->yaw_rad * kDegPerRad));
+  if (w.beam_steps) {
+    if (step_map.first_step < 0) throw std::invalid_argument("--beam-steps: no beam lands on a step of the " + w.model);
+    for (const std::string& a : {"laser.start_step=" + std::to_string(step_map.first_step),
+                                 "laser.end_step=" + std::to_string(step_map.last_step), std::string("laser.cluster=1")}) {
+      args.push_back("--param");
+      args.push_back(a);
+    }
+  }
 
   int sv[2];
   if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0)
@@ -279,6 +287,8 @@ ReplayResult replay_through_wire(const CarmenLog& log, const ReplayOptions& o, c
     }
     Json& j = *wire_report;
     j["laser_model"] = w.model;
+    j["board_laser_steps"] = w.beam_steps ? Json{{"first", step_map.first_step}, {"last", step_map.last_step}, {"cluster", 1}}
+                                          : Json("the board's own (UTM-30LX: 0..1080, cluster 4)");
     j["step_map"] = Json{{"beams", beams},
                          {"first_step", step_map.first_step},
                          {"last_step", step_map.last_step},

@@ -32,6 +32,9 @@ struct WireOptions {
   double tick_s = 0.01;               // s, lockstep tick (the firmware's loop period), 0.001 .. 0.05
   double connect_timeout_s = 30.0;    // s of simulated time: the board must start its MD by then
   double lead_out_s = 1.0;            // s after the last logged scan's time: the last poses arrive
+  // The board asks the laser for exactly the steps that carry beams, one value a step
+  // (cluster 1), instead of its UAV configuration (steps 0..1080 at cluster 4: 1° values).
+  bool beam_steps = false;
   std::size_t max_scans = 0;          // replay only the first this many scans from the start (0: all)
   uint64_t seed = 1;                  // the twins' (their noise is off; garbling needs none)
   bool progress = false;              // a progress line on stderr

@@ -61,7 +61,7 @@ const char kUsage[] =
     "  --mission-time-s X    end the mission after this flight time (default: at loop closure)\n"
     "  --param NAME=VALUE    set a SLAM board parameter (repeatable): slam.* and heading.* fields by\n"
     "                        name, angles as *_deg, prediction 0|1, initial_yaw_deg (the known\n"
-    "                        start heading); benchrig replay --through-wire passes its\n"
+    "                        start heading), laser.start_step|end_step|cluster; benchrig replay --through-wire passes its\n"
     "                        real-log parameters this way\n"
     "  --lockstep FD         run in lockstep with the rig over the inherited fd FD\n"
     "                        (protocol/lockstep/README.md); otherwise wall clock\n"

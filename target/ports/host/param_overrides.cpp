@@ -12,7 +12,7 @@ constexpr float kRadPerDeg = 3.14159265358979f / 180.0f;
 constexpr size_t kMaxNameChars = 48;
 constexpr float kMaxCount = 65535.0f;
 
-enum class Kind : uint8_t { kMetres, kDegrees, kCount, kPrediction, kInitialYaw };
+enum class Kind : uint8_t { kMetres, kDegrees, kCount, kPrediction, kInitialYaw, kLaserStartStep, kLaserEndStep, kLaserCluster };
 
 struct Entry {
   const char* name;
@@ -66,7 +66,15 @@ const Entry kEntries[] = {
     head_deg("heading.refine_half_width_deg", &H::refine_half_width_rad),
     head_deg("heading.run_max_deviation_deg", &H::run_max_deviation_rad),
     {"initial_yaw_deg", Kind::kInitialYaw, nullptr, nullptr, nullptr},
+    // The steps the board asks the laser for (scip_client_params.h); the client checks them
+    // against the sensor's PP at connection (a range beyond its capacity fails there).
+    {"laser.start_step", Kind::kLaserStartStep, nullptr, nullptr, nullptr},
+    {"laser.end_step", Kind::kLaserEndStep, nullptr, nullptr, nullptr},
+    {"laser.cluster", Kind::kLaserCluster, nullptr, nullptr, nullptr},
 };
+
+constexpr float kMaxStep = 9999.0f;   // four decimal digits on the wire
+constexpr float kMaxCluster = 99.0f;  // two
 
 }  // namespace
 
@@ -103,6 +111,15 @@ ParamError apply_param(const char* text, apps::SlamBoardParams* p) {
     case Kind::kInitialYaw:
       p->initial_yaw_rad = v * kRadPerDeg;
       break;
+    case Kind::kLaserStartStep:
+    case Kind::kLaserEndStep:
+      if (!(v >= 0.0f && v <= kMaxStep) || v != floorf(v)) return ParamError::kOutOfRange;
+      (e->kind == Kind::kLaserStartStep ? p->laser.start_step : p->laser.end_step) = static_cast<uint16_t>(v);
+      break;
+    case Kind::kLaserCluster:
+      if (!(v >= 1.0f && v <= kMaxCluster) || v != floorf(v)) return ParamError::kOutOfRange;
+      p->laser.cluster = static_cast<uint8_t>(v);
+      break;
   }
   return ParamError::kNone;
 }
@@ -113,7 +130,7 @@ const char* describe(ParamError e) {
     case ParamError::kNoEquals: return "expected NAME=VALUE";
     case ParamError::kUnknownName: return "unknown parameter name";
     case ParamError::kBadNumber: return "VALUE is not a finite number";
-    case ParamError::kOutOfRange: return "VALUE out of range (counts 0..65535, prediction 0 or 1)";
+    case ParamError::kOutOfRange: return "VALUE out of range (counts 0..65535, prediction 0 or 1, laser steps 0..9999, cluster 1..99)";
   }
   return "?";
 }

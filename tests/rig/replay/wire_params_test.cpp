@@ -28,6 +28,12 @@ TEST(HostParams, SetsTheNamedFieldInItsUnits) {
   EXPECT_EQ(p.slam.prediction, icam::slam::Prediction::kZeroMotion);
   EXPECT_EQ(apply_param("initial_yaw_deg=-180", &p), ParamError::kNone);
   EXPECT_NEAR(p.initial_yaw_rad, -M_PI, 1e-6);
+  EXPECT_EQ(apply_param("laser.start_step=180", &p), ParamError::kNone);
+  EXPECT_EQ(apply_param("laser.end_step=900", &p), ParamError::kNone);
+  EXPECT_EQ(apply_param("laser.cluster=1", &p), ParamError::kNone);
+  EXPECT_EQ(p.laser.start_step, 180);
+  EXPECT_EQ(p.laser.end_step, 900);
+  EXPECT_EQ(p.laser.cluster, 1);
 }
 
 TEST(HostParams, BadTextIsRefusedAndChangesNothing) {
@@ -42,9 +48,14 @@ TEST(HostParams, BadTextIsRefusedAndChangesNothing) {
   EXPECT_EQ(apply_param("slam.line_min_points=1.5", &p), ParamError::kOutOfRange);
   EXPECT_EQ(apply_param("slam.line_min_points=-1", &p), ParamError::kOutOfRange);
   EXPECT_EQ(apply_param("prediction=2", &p), ParamError::kOutOfRange);
+  EXPECT_EQ(apply_param("laser.cluster=0", &p), ParamError::kOutOfRange);
+  EXPECT_EQ(apply_param("laser.cluster=100", &p), ParamError::kOutOfRange);
+  EXPECT_EQ(apply_param("laser.end_step=10000", &p), ParamError::kOutOfRange);
   EXPECT_FLOAT_EQ(p.slam.max_range_used_m, before.slam.max_range_used_m);
   EXPECT_EQ(p.slam.line_min_points, before.slam.line_min_points);
   EXPECT_EQ(p.slam.prediction, before.slam.prediction);
+  EXPECT_EQ(p.laser.cluster, before.laser.cluster);
+  EXPECT_EQ(p.laser.end_step, before.laser.end_step);
 }
 
 TEST(HostParams, EveryReplayParameterOfTheBoardIsAccepted) {
