@@ -31,7 +31,8 @@ constexpr uint32_t kLaserBitRate = 115200;    // bit/s: icam-host's default lase
 constexpr uint32_t kTelemetryBitRate = 115200;
 constexpr double kDegPerRad = 180.0 / M_PI;
 constexpr double kProgressPeriodS = 1.0;      // s of wall time between progress lines
-constexpr int kStopGraceMs = 1000;
+constexpr int kStopGraceMs = 1000;         // ms: icam-host's SIGTERM-to-SIGKILL grace at the end
+constexpr int kStopGraceOnFaultMs = 300;   // ms: the same after a rig fault (as benchrig run)
 // Offline-only parameters: the board has its own (map_period_ms 1000, the heading prediction
 // from the vehicle's yaw) and no learnt yaw rate.
 const char* const kRigOnlyParams[] = {"heading_rate_gain", "heading_rate_decay", "map_period_s"};
@@ -176,7 +177,9 @@ ReplayResult replay_through_wire(const CarmenLog& log, const ReplayOptions& o, c
       while (device_t + kDeviceStepS * 0.5 < t1) {
         device_t += kDeviceStepS;
         devices::ar100b::VehicleSensors sensors;  // on the ground, level
-        if (o.use_odometry && server.started()) sensors.yaw_rad = odometry_yaw_rad(log, t_s, server.log_time_s(device_t));
+        // Until the log starts the IMU holds the first scan's heading: no jump at the start.
+        if (o.use_odometry)
+          sensors.yaw_rad = odometry_yaw_rad(log, t_s, server.started() ? server.log_time_s(device_t) : t_s[start->scan]);
         vehicle.set_sensors(sensors);
         laser_wire.advance_device(device_t);
         vehicle_wire.advance_device(device_t);
@@ -204,7 +207,7 @@ ReplayResult replay_through_wire(const CarmenLog& log, const ReplayOptions& o, c
     lockstep.quit(icam::lockstep::QuitReason::kEndOfRun);
   } catch (const std::exception& e) {
     std::string why = e.what();
-    firmware.stop(kStopGraceMs / 3);
+    firmware.stop(kStopGraceOnFaultMs);
     if (auto ex = firmware.poll_exit()) why = "icam-host ended (" + *ex + "): " + why;
     ::close(clock_fd);
     throw std::runtime_error(why);
@@ -274,15 +277,10 @@ ReplayResult replay_through_wire(const CarmenLog& log, const ReplayOptions& o, c
     }
     const auto shown_count = static_cast<std::size_t>(std::count(shown.begin(), shown.end(), true));
     Json faults = Json::object();
-    static const char* const kFaultNames[] = {"laser_errors", "laser_timeouts", "quadlink_crc", "quadlink_dropped",
-                                              "quadlink_gaps", "boardlink_crc", "boardlink_gaps", "uart_rx_overruns",
-                                              "uart_tx_overruns", "slam_overruns", "map_full", "watchdog_resets",
-                                              "laser_stamp_jumps", "laser_repeated_stamps", "laser_frozen_scans",
-                                              "laser_repaired_scans", "vehicle_yaw_jumps"};
     for (const auto& [source, fc] : ground.fault_counters()) {
       Json c = Json::object();
-      for (std::size_t i = 0; i < icam::telemetry::kFaultCount && i < std::size(kFaultNames); ++i)
-        if (fc.counters[i] != 0) c[kFaultNames[i]] = fc.counters[i];
+      for (std::size_t i = 0; i < icam::telemetry::kFaultCount; ++i)
+        if (fc.counters[i] != 0) c[devices::ground_station::fault_name(i)] = fc.counters[i];
       faults[std::to_string(source)] = c;
     }
     Json& j = *wire_report;

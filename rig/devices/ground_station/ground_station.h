@@ -165,4 +165,8 @@ class GroundStation final : public SerialDevice {
   GroundStationCounters counters_;
 };
 
+// The report name of FaultCounters entry `index` (telemetry::Fault order: "laser_errors",
+// ...), or "fault_<index>" for one this rig does not know yet.
+std::string fault_name(std::size_t index);
+
 }  // namespace rig::devices::ground_station

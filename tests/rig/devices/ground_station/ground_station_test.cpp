@@ -423,4 +423,11 @@ TEST(GroundStation, SendsItsHeartbeatAt1Hz) {
   EXPECT_EQ(count.n, 4);  // 0, 1, 2, 3 s
 }
 
+TEST(FaultName, NamesEachTelemetryFaultAndNumbersUnknownOnes) {
+  EXPECT_EQ(fault_name(static_cast<std::size_t>(tl::Fault::kLaserErrors)), "laser_errors");
+  EXPECT_EQ(fault_name(static_cast<std::size_t>(tl::Fault::kLaserFrozenScans)), "laser_frozen_scans");
+  EXPECT_EQ(fault_name(static_cast<std::size_t>(tl::Fault::kVehicleYawJumps)), "vehicle_yaw_jumps");
+  EXPECT_EQ(fault_name(tl::kFaultCount), "fault_" + std::to_string(tl::kFaultCount));
+}
+
 }  // namespace
