@@ -224,6 +224,7 @@ ReplayResult replay_through_wire(const CarmenLog& log, const ReplayOptions& o, c
   std::map<std::size_t, ScanEstimate> by_scan;
   std::size_t unmatched = 0, duplicates = 0, quality_zero = 0;
   double match_error_max_s = 0.0;
+  std::map<long, std::size_t> stamp_offsets_ms;  // board stamp - sweep start, rounded to ms
   for (const auto& p : ground.pose_track()) {
     const double stamp_s = p.stamp_ms / 1000.0;
     const auto it = std::lower_bound(served.begin(), served.end(), stamp_s,
@@ -237,6 +238,7 @@ ReplayResult replay_through_wire(const CarmenLog& log, const ReplayOptions& o, c
       continue;
     }
     match_error_max_s = std::max(match_error_max_s, std::abs(best->start_s - stamp_s));
+    ++stamp_offsets_ms[std::lround((stamp_s - best->start_s) * 1e3)];
     if (by_scan.count(best->scan) != 0) {
       ++duplicates;
       continue;
@@ -306,6 +308,9 @@ ReplayResult replay_through_wire(const CarmenLog& log, const ReplayOptions& o, c
     j["poses_duplicate"] = duplicates;
     j["poses_quality_zero"] = quality_zero;
     j["pose_stamp_error_max_ms"] = match_error_max_s * 1e3;
+    Json offsets = Json::object();
+    for (const auto& [ms, n] : stamp_offsets_ms) offsets[std::to_string(ms)] = n;
+    j["pose_stamp_offsets_ms"] = offsets;  // how many poses were stamped this far from their sweep's start
     j["stream_blocks_sent"] = hokuyo.stream_blocks_sent();
     j["scans_skipped_busy"] = hokuyo.scans_skipped_busy();
     j["board_map_updates"] = r.map_updates;
