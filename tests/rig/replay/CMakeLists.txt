@@ -28,3 +28,7 @@ icam_test(rig_replay_wire_unit_test
 find_package(nlohmann_json REQUIRED)
 icam_test(rig_replay_wire_test SOURCES through_wire_test.cpp LIBS nlohmann_json::nlohmann_json LABELS datasets TIMEOUT 240)
 add_dependencies(rig_replay_wire_test benchrig icam-host)
+
+# A robot standing in a room made here, through the Hokuyo twin and icam-host (a second or two).
+icam_test(rig_replay_wire_room_test SOURCES through_wire_room_test.cpp LIBS rig_replay_wire LABELS rig)
+add_dependencies(rig_replay_wire_room_test icam-host)
