@@ -296,6 +296,11 @@ ReplayResult replay_through_wire(const CarmenLog& log, const ReplayOptions& o, c
                          {"angle_error_max_deg", step_map.max_abs_error_rad * kDegPerRad},
                          {"angle_error_mean_deg", step_map.mean_abs_error_rad * kDegPerRad}};
     j["imu_yaw"] = o.use_odometry ? "the log's odometry heading" : "constant 0";
+    // The step map is the start scan's: a scan with another beam count is served on it (its
+    // extra beams dropped, its missing ones no return) and counted here.
+    std::size_t other_beam_count = 0;
+    for (std::size_t i = start->scan; i < end_scan; ++i) other_beam_count += log.scans[i].ranges_m.size() != beams ? 1 : 0;
+    j["scans_with_other_beam_count"] = other_beam_count;
     j["scans_in_range"] = end_scan - start->scan;
     j["sweeps_served"] = served.size();
     j["sweep_period_s"] = stream_period_s;

@@ -52,6 +52,7 @@ void expect_clean_byte_path(const nlohmann::json& j) {
   EXPECT_EQ(w.at("telemetry_frame_errors"), 0);
   EXPECT_TRUE(w.at("map_in_sync").get<bool>());
   EXPECT_EQ(w.at("step_map").at("beams_lost"), 0);
+  EXPECT_EQ(w.at("scans_with_other_beam_count"), 0);
   EXPECT_LT(w.at("step_map").at("angle_error_max_deg").get<double>(), kStepErrorMax_deg);
   // Every pose the board sent is one of a scan it was shown.
   EXPECT_EQ(w.at("poses_matched"), j.at("metrics").at("slam_steps"));
