@@ -153,6 +153,8 @@ Command add_replay_command(CLI::App& app) {
               return kRigFault;
             }
             rig::replay::write_replay_outputs(out, run);
+            if (run.wire.contains("warning"))
+              std::cerr << "benchrig replay: warning: " << run.wire["warning"].get<std::string>() << "\n";
             for (const auto& e : run.log.errors) std::cerr << a->log << ": " << rig::replay::describe(e) << "\n";
             for (const auto& e : run.relation_errors)
               std::cerr << *a->relations << ": " << rig::replay::describe(e) << "\n";

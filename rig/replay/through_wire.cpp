@@ -31,6 +31,7 @@ constexpr uint32_t kLaserBitRate = 115200;    // bit/s: icam-host's default lase
 constexpr uint32_t kTelemetryBitRate = 115200;
 constexpr double kDegPerRad = 180.0 / M_PI;
 constexpr double kProgressPeriodS = 1.0;      // s of wall time between progress lines
+constexpr double kCopyShareWarning = 0.5;     // share of sweeps showing the previous scan worth a warning
 constexpr int kStopGraceMs = 1000;         // ms: icam-host's SIGTERM-to-SIGKILL grace at the end
 constexpr int kStopGraceOnFaultMs = 300;   // ms: the same after a rig fault (as benchrig run)
 // Offline-only parameters: the board has its own (map_period_ms 1000, the heading prediction
@@ -302,6 +303,12 @@ ReplayResult replay_through_wire(const CarmenLog& log, const ReplayOptions& o, c
     for (std::size_t i = start->scan; i < end_scan; ++i) other_beam_count += log.scans[i].ranges_m.size() != beams ? 1 : 0;
     j["scans_with_other_beam_count"] = other_beam_count;
     j["scans_in_range"] = end_scan - start->scan;
+    // A scan held on more than one sweep in a row is a frozen laser to the board (scan
+    // health: two copies in a row are a fault): a log slower than 2.5 board scans a scan
+    // (the Radish keyframes on their nominal 1 s) faults the laser for the whole run.
+    if (copies > 0 && served.size() > 0 && static_cast<double>(copies) / static_cast<double>(served.size()) > kCopyShareWarning)
+      j["warning"] = "the board saw most sweeps as copies of the one before (log slower than its 5 scans/s): its laser "
+                     "was frozen for much of the run; see rig/replay/README.md \"Missing\"";
     j["sweeps_served"] = served.size();
     j["sweep_period_s"] = stream_period_s;
     j["sweeps_showing_previous_scan"] = copies;
