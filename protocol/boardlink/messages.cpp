@@ -16,6 +16,7 @@ const framing::MessageSpec kMessages[] = {
     {SlamState::kId, SlamState::kMaxLength, SlamState::kMaxLength},
     {NavState::kId, NavState::kMaxLength, NavState::kMaxLength},
     {SlamCommand::kId, SlamCommand::kMaxLength, SlamCommand::kMaxLength},
+    {NavFaults::kId, NavFaults::kMaxLength, NavFaults::kMaxLength},
 };
 const size_t kMessageCount = sizeof(kMessages) / sizeof(kMessages[0]);
 
@@ -143,5 +144,40 @@ bool SlamCommand::read(ByteView p) {
   return r.done() && c >= 1 && c <= 3;
 }
 bool SlamCommand::operator==(const SlamCommand& o) const { return command == o.command; }
+
+void NavFaults::write(Writer& w) const {
+  w.u32(stamp_ms);
+  w.u16(baro_stuck);
+  w.u16(battery_low);
+  w.u16(battery_critical);
+  w.u16(pilot_take_overs);
+  w.u16(pilot_manual_ds);
+  w.u16(battery_mv);
+  w.u16(quadlink_crc);
+  w.u16(quadlink_dropped);
+  w.u16(quadlink_gaps);
+  w.u8(flags);
+}
+bool NavFaults::read(ByteView p) {
+  Reader r(p);
+  stamp_ms = r.u32();
+  baro_stuck = r.u16();
+  battery_low = r.u16();
+  battery_critical = r.u16();
+  pilot_take_overs = r.u16();
+  pilot_manual_ds = r.u16();
+  battery_mv = r.u16();
+  quadlink_crc = r.u16();
+  quadlink_dropped = r.u16();
+  quadlink_gaps = r.u16();
+  flags = r.u8();
+  return r.done() && battery_mv <= kBatteryMvMax && (flags & ~kNavFaultFlagsMask) == 0;
+}
+bool NavFaults::operator==(const NavFaults& o) const {
+  return stamp_ms == o.stamp_ms && baro_stuck == o.baro_stuck && battery_low == o.battery_low &&
+         battery_critical == o.battery_critical && pilot_take_overs == o.pilot_take_overs &&
+         pilot_manual_ds == o.pilot_manual_ds && battery_mv == o.battery_mv && quadlink_crc == o.quadlink_crc &&
+         quadlink_dropped == o.quadlink_dropped && quadlink_gaps == o.quadlink_gaps && flags == o.flags;
+}
 
 }  // namespace icam::boardlink

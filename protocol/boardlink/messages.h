@@ -52,6 +52,14 @@ constexpr uint8_t kWallFlagsMask = 0x0F;
 constexpr uint8_t kNavVehicleLinkOk = 0x01;
 constexpr uint8_t kNavPauseSlam = 0x02;  // pause requested for another reason than turning
 constexpr uint8_t kNavFlagsMask = 0x03;
+// NavFaults.flags: what holds now (the counters say how often it began)
+constexpr uint8_t kNavFaultBaroStuck = 0x01;        // the barometer's readings are frozen
+constexpr uint8_t kNavFaultBatteryLow = 0x02;       // the battery is below its low level
+constexpr uint8_t kNavFaultBatteryCritical = 0x04;  // below critical: the mission was ended
+constexpr uint8_t kNavFaultManual = 0x08;           // the pilot has the sticks
+constexpr uint8_t kNavFaultFlagsMask = 0x0F;
+constexpr uint32_t kNavFaultsPeriodMs = 1000;       // NavFaults at 1 Hz
+constexpr uint16_t kBatteryMvMax = 20000;           // the quad link's battery_mv range
 
 struct Heartbeat {  // both ways, 1 Hz
   static constexpr uint8_t kId = 0x01;
@@ -123,6 +131,28 @@ struct NavState {  // nav -> SLAM, 5 Hz
   void write(framing::Writer& w) const;
   bool read(ByteView payload);
   bool operator==(const NavState&) const;
+};
+
+// nav -> SLAM, 1 Hz: what the nav board detected in the vehicle's reports and on its quad
+// link, for the SLAM board's telemetry (the WLAN module is on the SLAM board). Counters since
+// power-up, each saturating at 65535.
+struct NavFaults {
+  static constexpr uint8_t kId = 0x22;
+  static constexpr uint8_t kMaxLength = 23;
+  uint32_t stamp_ms = 0;
+  uint16_t baro_stuck = 0;         // episodes of frozen barometer readings
+  uint16_t battery_low = 0;        // episodes below the low level
+  uint16_t battery_critical = 0;   // times the critical level ended the mission
+  uint16_t pilot_take_overs = 0;   // times the pilot took the sticks in flight
+  uint16_t pilot_manual_ds = 0;    // 0.1 s: time the pilot flew, summed
+  uint16_t battery_mv = 0;         // mV, [0, 20000]: the filtered voltage the checks use
+  uint16_t quadlink_crc = 0;       // quad link frames with a bad CRC
+  uint16_t quadlink_dropped = 0;   // quad link bytes outside good frames
+  uint16_t quadlink_gaps = 0;      // skips of the vehicle's sequence numbers
+  uint8_t flags = 0;               // kNavFault* bits
+  void write(framing::Writer& w) const;
+  bool read(ByteView payload);
+  bool operator==(const NavFaults&) const;
 };
 
 struct SlamCommand {  // nav -> SLAM, on event

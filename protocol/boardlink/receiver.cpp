@@ -28,6 +28,7 @@ void Receiver::on_frame(const framing::Frame& frame) {
     case SlamCommand::kId:
       ok = decode<SlamCommand>(frame, [&](const SlamCommand& m) { handler_.on_slam_command(m); });
       break;
+    case NavFaults::kId: ok = decode<NavFaults>(frame, [&](const NavFaults& m) { handler_.on_nav_faults(m); }); break;
     default: break;  // unreachable: the decoder only passes ids from kMessages
   }
   if (ok) {

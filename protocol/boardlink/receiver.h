@@ -17,6 +17,7 @@ class Handler {
   virtual void on_slam_state(const SlamState& /*m*/) {}
   virtual void on_nav_state(const NavState& /*m*/) {}
   virtual void on_slam_command(const SlamCommand& /*m*/) {}
+  virtual void on_nav_faults(const NavFaults& /*m*/) {}
 
  protected:
   ~Handler() = default;

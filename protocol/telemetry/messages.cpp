@@ -251,6 +251,22 @@ bool TextEvent::operator==(const TextEvent& o) const {
   return true;
 }
 
+namespace {
+const char* const kFaultNames[kFaultCount] = {
+    "laser_errors",       "laser_timeouts",        "quadlink_crc",       "quadlink_dropped",
+    "quadlink_gaps",      "boardlink_crc",         "boardlink_gaps",     "uart_rx_overruns",
+    "uart_tx_overruns",   "slam_overruns",         "map_full",           "watchdog_resets",
+    "laser_stamp_jumps",  "laser_repeated_stamps", "laser_frozen_scans", "laser_repaired_scans",
+    "vehicle_yaw_jumps",  "baro_stuck",            "battery_low",        "battery_critical",
+    "pilot_take_overs",   "pilot_manual_ds",
+};
+}  // namespace
+
+const char* fault_name(Fault f) {
+  const size_t i = static_cast<size_t>(f);
+  return i < kFaultCount ? kFaultNames[i] : nullptr;
+}
+
 void FaultCounters::write(Writer& w) const {
   w.u32(stamp_ms);
   for (uint16_t c : counters) w.u16(c);

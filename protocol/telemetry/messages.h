@@ -12,7 +12,7 @@
 namespace icam::telemetry {
 
 constexpr framing::LinkId kLink = framing::LinkId::kTelemetry;
-constexpr uint8_t kVersion = 2;  // 2: FaultCounters has 17 counters (was 12)
+constexpr uint8_t kVersion = 3;  // 3: FaultCounters has 22 counters (2: 17, 1: 12)
 constexpr uint32_t kBitRate = 115200;  // 8N1 to the WLAN module's serial bridge
 
 constexpr uint8_t kSourceSlamBoard = 0x02;
@@ -52,9 +52,17 @@ enum class Fault : uint8_t {
   kLaserFrozenScans,    // scans bit-identical to the one before (not used)
   kLaserRepairedScans,  // scans kept with damaged data lines (those values dropped)
   kVehicleYawJumps,     // IMU yaw changes between scans too fast for a turn (not used)
+  // version 3: what the nav board detects in the vehicle's reports (via the board link)
+  kBaroStuck,           // episodes of frozen barometer readings
+  kBatteryLow,          // episodes of the battery below its low level
+  kBatteryCritical,     // times the critical battery level ended the mission
+  kPilotTakeOvers,      // times the pilot took the sticks during a mission
+  kPilotManualTime,     // 0.1 s: time the pilot flew, summed
   kCount
 };
 constexpr size_t kFaultCount = static_cast<size_t>(Fault::kCount);
+// The counter's name in reports (snake case, as in the README's list); nullptr out of range.
+const char* fault_name(Fault f);
 
 struct Heartbeat {
   static constexpr uint8_t kId = 0x01;

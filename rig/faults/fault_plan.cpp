@@ -486,6 +486,7 @@ void FaultPlan::start(FaultRecord& r, double t_s) {
   auto* v = targets_.vehicle;
   if (e.target == "vehicle" && v && kind_of(e).device == "vehicle") {
     if (k == "baro_fail") v->set_barometer_failed(true);
+    else if (k == "baro_stuck") v->set_barometer_stuck(true);
     else if (k == "yaw_fail") v->set_yaw_failed(true);
     else if (k == "transmitter_loss") v->set_transmitter_signal(false);
     else if (k == "pilot_take_over") v->pilot_take_over({num("u_x", 0), num("u_y", 0), num("u_z", 0), num("u_yaw", 0)});
@@ -517,6 +518,7 @@ void FaultPlan::end(FaultRecord& r, double t_s) {
   }
   if (auto* v = targets_.vehicle; v && e.target == "vehicle") {
     if (k == "baro_fail") v->set_barometer_failed(false);
+    else if (k == "baro_stuck") v->set_barometer_stuck(false);
     else if (k == "yaw_fail") v->set_yaw_failed(false);
     else if (k == "transmitter_loss") v->set_transmitter_signal(true);
     else if (k == "pilot_take_over") v->pilot_give_back();
@@ -534,20 +536,12 @@ void FaultPlan::adjust_vehicle_sensors(devices::ar100b::VehicleSensors& s, doubl
       if (active) s.yaw_rad = std::remainder(s.yaw_rad + number(e, "deg", 0, -360, 360) * M_PI / 180.0, 2 * M_PI);
     } else if (!active) {
       continue;
-    } else if (k == "baro_stuck") {
-      if (!std::isfinite(stuck_altitude_m_)) stuck_altitude_m_ = s.altitude_m;
-      s.altitude_m = stuck_altitude_m_;
-      s.climb_rate_mps = 0.0;
     } else if (k == "baro_noise") {
       s.altitude_m += std::normal_distribution<double>(0.0, number(e, "sigma_m", 0, 0, 10))(rng_);
     } else if (k == "battery_sag") {
       s.battery_v -= number(e, "drop_v", 0, 0, 12);
     }
   }
-  bool any_stuck = false;
-  for (auto& r : records_)
-    if (r.entry.kind == "baro_stuck" && r.started && !r.ended) any_stuck = true;
-  if (!any_stuck) stuck_altitude_m_ = std::numeric_limits<double>::quiet_NaN();
 }
 
 nlohmann::json FaultPlan::summary() const {

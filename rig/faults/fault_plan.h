@@ -128,7 +128,6 @@ class FaultPlan {
   std::vector<std::unique_ptr<WireFaults>> wires_;
   uint64_t seed_;
   std::mt19937_64 rng_{seed_ ^ 0x5eedfa17ull};  // sensor noise faults
-  double stuck_altitude_m_ = std::numeric_limits<double>::quiet_NaN();
 };
 
 // Checks the entries without building anything (the scenario's faults at load time). With

@@ -695,16 +695,11 @@ int Mission::finish() {
     nlohmann::json faults = {{"injected_total", fault_plan_->total_injected()}, {"entries", fault_plan_->summary()}};
     faults["laser_bytes_lost_unplugged"] = laser_wire_->bytes_lost_unplugged();
     // What the firmware detected: its FaultCounters telemetry (last received, per board).
-    static const char* const kFaultNames[] = {"laser_errors", "laser_timeouts", "quadlink_crc", "quadlink_dropped",
-                                              "quadlink_gaps", "boardlink_crc", "boardlink_gaps", "uart_rx_overruns",
-                                              "uart_tx_overruns", "slam_overruns", "map_full", "watchdog_resets",
-                                              "laser_stamp_jumps", "laser_repeated_stamps", "laser_frozen_scans",
-                                              "laser_repaired_scans", "vehicle_yaw_jumps"};
     nlohmann::json fw = nlohmann::json::object();
     for (const auto& [source, fc] : ground_->fault_counters()) {
       nlohmann::json c = nlohmann::json::object();
-      for (std::size_t i = 0; i < icam::telemetry::kFaultCount && i < std::size(kFaultNames); ++i)
-        if (fc.counters[i] != 0) c[kFaultNames[i]] = fc.counters[i];
+      for (std::size_t i = 0; i < icam::telemetry::kFaultCount; ++i)
+        if (fc.counters[i] != 0) c[icam::telemetry::fault_name(static_cast<icam::telemetry::Fault>(i))] = fc.counters[i];
       fw[std::to_string(source)] = c;
     }
     faults["firmware_fault_counters"] = fw;

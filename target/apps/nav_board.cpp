@@ -10,6 +10,8 @@ constexpr uint32_t kBoardLinkIdleMs = 20;
 namespace {
 float mm_to_m(int32_t mm) { return static_cast<float>(mm) * 0.001f; }
 float mrad_to_rad(int16_t mrad) { return static_cast<float>(mrad) * 0.001f; }
+uint16_t saturate16(uint32_t v) { return v > 0xFFFFu ? 0xFFFFu : static_cast<uint16_t>(v); }
+constexpr uint32_t kMsPerDs = 100;  // NavFaults.pilot_manual_ds is in 0.1 s
 
 // What the SLAM board is told. It pauses its map update only while the vehicle turns on the
 // spot (paper, section 5), i.e. while the follower says `turning`; flying to the left-turn
@@ -48,6 +50,8 @@ NavBoard::NavBoard(const NavBoardParams& params, hal::Uart& vehicle, hal::Uart& 
       board_tx_(board_link, clock, boardlink::make_encoder(boardlink::kSourceNavBoard), kBoardLinkIdleMs),
       control_(params.control_period_ms),
       heartbeat_(boardlink::kHeartbeatPeriodMs),
+      faults_(boardlink::kNavFaultsPeriodMs),
+      health_(params.health),
       sticks_(autopilot_.controller().hover_sticks()) {}
 
 void NavBoard::on_pose(const boardlink::Pose& m) {
@@ -77,6 +81,7 @@ void NavBoard::step() {
     boot_ms_ = now_ms;
   }
   vehicle_.poll();  // vehicle state in, quad link heartbeat out
+  check_vehicle_state(now_ms);
   read_board_link();
   if (control_.due(now_ms)) control_period(now_ms);
   if (heartbeat_.due(now_ms)) {
@@ -84,6 +89,38 @@ void NavBoard::step() {
     bh.uptime_ms = now_ms - boot_ms_;
     board_tx_.send(bh);
   }
+  if (faults_.due(now_ms)) send_nav_faults(now_ms);
+}
+
+void NavBoard::check_vehicle_state(uint32_t now_ms) {
+  // Each VehicleState once: the barometer check counts readings, not periods.
+  const uint32_t states = vehicle_.counters().states;
+  const quadlink::VehicleState* v = vehicle_.latest_state();
+  if (states == states_checked_ || v == nullptr) return;
+  states_checked_ = states;
+  health_.on_state(v->altitude_mm, v->climb_rate_mm_s, v->battery_mv, now_ms);
+}
+
+void NavBoard::send_nav_faults(uint32_t now_ms) {
+  const VehicleHealthCounters& c = health_.counters();
+  const framing::DecoderStats& q = vehicle_.frame_stats();
+  boardlink::NavFaults f;
+  f.stamp_ms = now_ms;
+  f.baro_stuck = saturate16(c.baro_stuck);
+  f.battery_low = saturate16(c.battery_low);
+  f.battery_critical = saturate16(c.battery_critical);
+  f.pilot_take_overs = saturate16(c.pilot_take_overs);
+  f.pilot_manual_ds = saturate16(c.pilot_manual_ms / kMsPerDs);
+  const uint16_t mv = health_.battery_mv();
+  f.battery_mv = mv > boardlink::kBatteryMvMax ? boardlink::kBatteryMvMax : mv;
+  f.quadlink_crc = saturate16(q.crc_errors);
+  f.quadlink_dropped = saturate16(q.bytes_dropped);
+  f.quadlink_gaps = saturate16(q.sequence_gaps);
+  f.flags = static_cast<uint8_t>((health_.baro_stuck() ? boardlink::kNavFaultBaroStuck : 0) |
+                                 (health_.battery_low() ? boardlink::kNavFaultBatteryLow : 0) |
+                                 (health_.battery_critical() ? boardlink::kNavFaultBatteryCritical : 0) |
+                                 (health_.manual() ? boardlink::kNavFaultManual : 0));
+  board_tx_.send(f);
 }
 
 nav::NavInput NavBoard::nav_input(uint32_t now_ms, bool manual) const {
@@ -93,6 +130,9 @@ nav::NavInput NavBoard::nav_input(uint32_t now_ms, bool manual) const {
   in.y_m = mm_to_m(pose_.y_mm);
   in.yaw_rad = mrad_to_rad(pose_.yaw_mrad);
   in.z_m = v != nullptr ? mm_to_m(v->altitude_mm) : 0.0f;
+  // A frozen barometer: the altitude loop sees no error (it holds its trim) rather than a
+  // value that cannot follow the vehicle; the rest of the mission flies on the laser.
+  if (health_.baro_stuck() && started_) in.z_m = altitude_ref_m_;
   in.manual = manual;
   in.walls_fresh = have_walls_ && (now_ms - walls_rx_ms_) < params_.walls_fresh_ms;
   in.walls.left_valid = (walls_.flags & boardlink::kWallLeftValid) != 0;
@@ -124,10 +164,18 @@ void NavBoard::control_period(uint32_t now_ms) {
   }
   nav::AutopilotOutput out;
   quadlink::ModeRequest request = quadlink::ModeRequest::kKeep;
+  health_.on_period(manual, started_, params_.control_period_ms);
+  if (started_ && !mission_complete_ && !manual && health_.battery_critical()) {
+    // The battery is critical: end the mission here and hold where the vehicle is (the
+    // vehicle's own failsafe comes lower, at 9.9 V; landing is left to the pilot).
+    autopilot_.end_now(in, nav::MissionEndReason::kAborted);
+    mission_aborted_ = true;
+  }
   if (started_ && vehicle_ok && pose_ok) {
     out = autopilot_.step(in, dt_s);
     if (out.nav.end_reason != nav::MissionEndReason::kNone || out.nav.phase == nav::MissionPhase::kDone)
       mission_complete_ = true;
+    altitude_ref_m_ = out.nav.setpoint.z_m;
     request = out.send_sticks ? quadlink::ModeRequest::kIcam : quadlink::ModeRequest::kKeep;
   } else {
     // A sensor is gone (or no mission yet): hover in place, and once flying keep asking to
@@ -146,8 +194,9 @@ void NavBoard::send_nav_state(uint32_t now_ms, const nav::NavOutput& out, bool v
   ns.stamp_ms = now_ms;
   ns.phase = started_ ? to_flight_phase(out, manual) : boardlink::FlightPhase::kOnGround;
   if (vehicle_ok && v->flight_mode == quadlink::FlightMode::kFailsafe) ns.phase = boardlink::FlightPhase::kFailsafe;
-  ns.mission = mission_complete_ ? boardlink::MissionState::kComplete
-                                 : (started_ ? boardlink::MissionState::kRunning : boardlink::MissionState::kIdle);
+  ns.mission = mission_aborted_    ? boardlink::MissionState::kAborted
+               : mission_complete_ ? boardlink::MissionState::kComplete
+                                   : (started_ ? boardlink::MissionState::kRunning : boardlink::MissionState::kIdle);
   ns.altitude_mm = v != nullptr ? v->altitude_mm : 0;
   ns.vehicle_yaw_mrad = v != nullptr ? v->yaw_mrad : 0;
   // The turn itself is the phase (kTurnOnSpot); the pause flag is for other reasons.

@@ -7,11 +7,19 @@
 // for vehicle_timeout_ms → hover sticks (zero tilt, zero climb, zero turn), commands and
 // heartbeats go on (quad link README); the pilot overriding → nothing commanded, estimates
 // kept, bumpless resume when given back (both in nav::Autopilot).
+//
+// Vehicle faults (VehicleHealth, counted and sent to the SLAM board in NavFaults at 1 Hz for
+// its telemetry): a frozen barometer → the altitude loop is given its own reference as the
+// altitude (zero error: it holds the climb trim it learnt instead of winding up on a value
+// that does not move) and the mission goes on on the laser; a low battery → reported; a
+// critical battery → the mission ends (MissionState aborted) and the vehicle holds where it
+// is; a pilot take-over → counted, with the time in manual.
 #pragma once
 #include <stdint.h>
 
 #include "protocol/boardlink/receiver.h"
 #include "target/apps/period.h"
+#include "target/apps/vehicle_health.h"
 #include "target/drivers/framed_port/framed_port.h"
 #include "target/control/flight_controller.h"
 #include "target/drivers/quadlink/quadlink_client.h"
@@ -29,6 +37,7 @@ struct NavBoardParams {
   uint32_t walls_fresh_ms = 450;        // ms: a wall report older than this is not fresh
   uint32_t start_delay_ms = 1000;       // ms: wait for the first pose and state before take-off
   uint32_t vehicle_line_idle_ms = 20;   // ms: > one 106 B frame at 57600 8N1 (18.4 ms)
+  VehicleHealthParams health{};         // barometer, battery and pilot checks
 };
 
 class NavBoard final : private boardlink::Handler {
@@ -44,6 +53,8 @@ class NavBoard final : private boardlink::Handler {
   bool mission_complete() const { return mission_complete_; }
   const control::Sticks& last_sticks() const { return sticks_; }
   const drivers::QuadLinkClient& vehicle_link() const { return vehicle_; }
+  const VehicleHealth& health() const { return health_; }
+  bool mission_aborted() const { return mission_aborted_; }
 
  private:
   // boardlink::Handler
@@ -54,6 +65,8 @@ class NavBoard final : private boardlink::Handler {
   void control_period(uint32_t now_ms);
   nav::NavInput nav_input(uint32_t now_ms, bool manual) const;
   void send_nav_state(uint32_t now_ms, const nav::NavOutput& out, bool vehicle_ok, bool manual);
+  void check_vehicle_state(uint32_t now_ms);
+  void send_nav_faults(uint32_t now_ms);
 
   NavBoardParams params_;
   hal::Uart& board_uart_;
@@ -64,6 +77,10 @@ class NavBoard final : private boardlink::Handler {
   drivers::FramedPort board_tx_;  // the board link: whole frames out, idle line detected in
   Period control_;
   Period heartbeat_;
+  Period faults_;
+  VehicleHealth health_;
+  uint32_t states_checked_ = 0;     // VehicleStates VehicleHealth has seen
+  float altitude_ref_m_ = 0.0f;     // the altitude setpoint of the last period
 
   boardlink::Pose pose_{};
   uint32_t pose_rx_ms_ = 0;
@@ -76,6 +93,7 @@ class NavBoard final : private boardlink::Handler {
   uint32_t boot_ms_ = 0;
   bool booted_ = false;
   bool mission_complete_ = false;
+  bool mission_aborted_ = false;    // ended by the critical battery (a subset of complete_)
   control::Sticks sticks_{};
 };
 

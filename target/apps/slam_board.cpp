@@ -329,6 +329,15 @@ void SlamBoard::send_periodic(uint32_t now_ms) {
     fc[telemetry::Fault::kLaserFrozenScans] = saturate16(scan_health_.counters().frozen_scans);
     fc[telemetry::Fault::kLaserRepairedScans] = saturate16(c.scans_repaired);
     fc[telemetry::Fault::kVehicleYawJumps] = saturate16(vehicle_yaw_jumps_);
+    // The nav board's own (board link NavFaults): its quad link and the vehicle's reports.
+    fc[telemetry::Fault::kQuadlinkCrc] = nav_faults_.quadlink_crc;
+    fc[telemetry::Fault::kQuadlinkDropped] = nav_faults_.quadlink_dropped;
+    fc[telemetry::Fault::kQuadlinkGaps] = nav_faults_.quadlink_gaps;
+    fc[telemetry::Fault::kBaroStuck] = nav_faults_.baro_stuck;
+    fc[telemetry::Fault::kBatteryLow] = nav_faults_.battery_low;
+    fc[telemetry::Fault::kBatteryCritical] = nav_faults_.battery_critical;
+    fc[telemetry::Fault::kPilotTakeOvers] = nav_faults_.pilot_take_overs;
+    fc[telemetry::Fault::kPilotManualTime] = nav_faults_.pilot_manual_ds;
     telemetry_.send(fc);
   }
 }

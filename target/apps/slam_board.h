@@ -84,6 +84,7 @@ class SlamBoard final : private boardlink::Handler {
  private:
   // boardlink::Handler
   void on_nav_state(const boardlink::NavState& m) override;
+  void on_nav_faults(const boardlink::NavFaults& m) override { nav_faults_ = m; }
 
   void read_board_link();
   void process_scan(uint32_t now_ms);
@@ -117,6 +118,7 @@ class SlamBoard final : private boardlink::Handler {
   Period stats_;
 
   boardlink::NavState nav_{};
+  boardlink::NavFaults nav_faults_{};  // the nav board's latest counters, for telemetry
   uint32_t nav_rx_ms_ = 0;
   bool have_nav_ = false;
   uint32_t last_map_ms_ = 0;

@@ -33,6 +33,8 @@ class Autopilot {
   // (zero tilt, zero climb, zero turn) for the vehicle; the next step() starts bumpless from
   // them. The mission logic does not advance.
   AutopilotOutput hover();
+  // Ends the mission now (WallFollower::end_now): the following steps hold where it is.
+  void end_now(const NavInput& in, MissionEndReason reason) { follower_.end_now(in, reason); }
 
   const WallFollower& follower() const { return follower_; }
   const control::FlightController& controller() const { return controller_; }

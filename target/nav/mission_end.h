@@ -17,7 +17,9 @@ struct MissionEndParams {
   float distance_limit_m = 0.0f;   // m, range [0, 10000]
 };
 
-enum class MissionEndReason : uint8_t { kNone, kLoopClosed, kTimeLimit, kDistanceLimit };
+// kAborted: ended from outside the exploration (the nav board's battery check); the others
+// are the exploration's own goals.
+enum class MissionEndReason : uint8_t { kNone, kLoopClosed, kTimeLimit, kDistanceLimit, kAborted };
 
 class MissionEnd {
  public:

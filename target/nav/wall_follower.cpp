@@ -99,6 +99,13 @@ void WallFollower::enter_hold(const NavInput& in, MissionPhase resume, bool unti
   hold_.yaw_rad = in.yaw_rad;
 }
 
+void WallFollower::end_now(const NavInput& in, MissionEndReason reason) {
+  if (phase_ == MissionPhase::kDone || reason == MissionEndReason::kNone) return;
+  end_reason_ = reason;
+  enter_hold(in, MissionPhase::kDone, false);
+  phase_ = MissionPhase::kDone;
+}
+
 void WallFollower::begin_turn(const NavInput& in, MissionPhase turn, float hold_along) {
   phase_ = turn;
   stage_ = Stage::kStopping;

@@ -81,6 +81,10 @@ class WallFollower {
   // nothing: the previous output is repeated and the input counted in rejected_inputs().
   NavOutput step(const NavInput& in, float dt_s);
   uint32_t rejected_inputs() const { return rejected_inputs_; }
+  // Ends the mission now for a reason from outside the exploration (a critical battery):
+  // from the next step() on it holds where the vehicle is, as after any other end (kDone),
+  // and reports `reason`. A mission already over keeps its reason.
+  void end_now(const NavInput& in, MissionEndReason reason);
 
   MissionPhase phase() const { return phase_; }
   // The yaw of the axis flown along (or turned to): the SLAM board rotates the scan by

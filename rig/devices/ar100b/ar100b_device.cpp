@@ -150,10 +150,11 @@ void Ar100bDevice::emit_state(double t_s, std::vector<uint8_t>& out) {
 
   ql::VehicleState s;
   s.stamp_ms = clock_ms(t_s);
-  if (!baro_failed_) frozen_altitude_mm_ = clamp_round<int32_t>(alt_m * 1000.0, -10000, 200000);
+  const bool baro_frozen = baro_failed_ || baro_stuck_;
+  if (!baro_frozen) frozen_altitude_mm_ = clamp_round<int32_t>(alt_m * 1000.0, -10000, 200000);
   if (!yaw_failed_) frozen_yaw_mrad_ = clamp_round<int16_t>(yaw * 1000.0, -3142, 3142);
   s.altitude_mm = frozen_altitude_mm_;
-  s.climb_rate_mm_s = baro_failed_ ? int16_t(0) : clamp_round<int16_t>(climb * 1000.0, -10000, 10000);
+  s.climb_rate_mm_s = baro_frozen ? int16_t(0) : clamp_round<int16_t>(climb * 1000.0, -10000, 10000);
   s.yaw_mrad = frozen_yaw_mrad_;
   s.roll_mrad = clamp_round<int16_t>(roll * 1000.0, -1571, 1571);
   s.pitch_mrad = clamp_round<int16_t>(pitch * 1000.0, -1571, 1571);

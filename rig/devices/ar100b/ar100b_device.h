@@ -117,6 +117,10 @@ class Ar100bDevice final : public SerialDevice {
   // Fault injection: the sensor reports invalid (flag cleared, value frozen).
   void set_barometer_failed(bool failed) { baro_failed_ = failed; }
   void set_yaw_failed(bool failed) { yaw_failed_ = failed; }
+  // Fault injection: the barometer's reading freezes (the altitude it last reported, climb
+  // rate 0) but stays flagged valid: the vehicle does not know (scenario kind baro_stuck).
+  void set_barometer_stuck(bool stuck) { baro_stuck_ = stuck; }
+  bool barometer_stuck() const { return baro_stuck_; }
 
   const Ar100bCounters& counters() const { return counters_; }
   const icam::framing::DecoderStats& link_stats() const { return receiver_.frame_stats(); }
@@ -159,6 +163,7 @@ class Ar100bDevice final : public SerialDevice {
   std::optional<IcamCommand> latest_;
   std::optional<icam::quadlink::VehicleState> last_state_;
   bool baro_failed_ = false;
+  bool baro_stuck_ = false;
   bool yaw_failed_ = false;
   int32_t frozen_altitude_mm_ = 0;
   int16_t frozen_yaw_mrad_ = 0;

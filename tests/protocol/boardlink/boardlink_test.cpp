@@ -19,15 +19,17 @@ struct Recorder final : Handler {
   std::vector<SlamState> slam;
   std::vector<NavState> nav;
   std::vector<SlamCommand> commands;
+  std::vector<NavFaults> faults;
   void on_heartbeat(const Heartbeat& m, uint8_t) override { heartbeats.push_back(m); }
   void on_pose(const Pose& m) override { poses.push_back(m); }
   void on_walls(const Walls& m) override { walls.push_back(m); }
   void on_slam_state(const SlamState& m) override { slam.push_back(m); }
   void on_nav_state(const NavState& m) override { nav.push_back(m); }
   void on_slam_command(const SlamCommand& m) override { commands.push_back(m); }
+  void on_nav_faults(const NavFaults& m) override { faults.push_back(m); }
   bool operator==(const Recorder& o) const {
     return heartbeats == o.heartbeats && poses == o.poses && walls == o.walls && slam == o.slam && nav == o.nav &&
-           commands == o.commands;
+           commands == o.commands && faults == o.faults;
   }
 };
 
@@ -73,6 +75,26 @@ const std::vector<uint8_t> kGoldenNav = {0xA5, 0x5A, 0x02, 0x02, 0x03, 0x00, 0x2
 const std::vector<uint8_t> kGoldenWalls = {0xA5, 0x5A, 0x02, 0x02, 0x02, 0x0A, 0x11, 0x0F, 0x88, 0x13, 0x00, 0x00,
                                            0xC8, 0x05, 0x00, 0x00, 0xA2, 0x08, 0xA0, 0x0F, 0xA2, 0xFE, 0x0D, 0x81,
                                            0xCC};
+// NavFaults (README): stamp 41000, baro stuck 1, battery low 2, critical 1, take-overs 1,
+// manual 1.2 s, 9874 mV, quad link CRC 3, dropped 17, gaps 2, flags low | critical.
+const std::vector<uint8_t> kGoldenNavFaults = {0xA5, 0x5A, 0x02, 0x02, 0x03, 0x04, 0x22, 0x17, 0x28, 0xA0, 0x00,
+                                               0x00, 0x01, 0x00, 0x02, 0x00, 0x01, 0x00, 0x01, 0x00, 0x0C, 0x00,
+                                               0x92, 0x26, 0x03, 0x00, 0x11, 0x00, 0x02, 0x00, 0x06, 0xB0, 0x62};
+NavFaults golden_nav_faults() {
+  NavFaults f;
+  f.stamp_ms = 41000;
+  f.baro_stuck = 1;
+  f.battery_low = 2;
+  f.battery_critical = 1;
+  f.pilot_take_overs = 1;
+  f.pilot_manual_ds = 12;
+  f.battery_mv = 9874;
+  f.quadlink_crc = 3;
+  f.quadlink_dropped = 17;
+  f.quadlink_gaps = 2;
+  f.flags = kNavFaultBatteryLow | kNavFaultBatteryCritical;
+  return f;
+}
 Walls golden_walls() {
   Walls w;
   w.stamp_ms = 5000;
@@ -106,6 +128,18 @@ TEST(BoardLink, WallsWithAnEdgeBehindEncodesToGoldenFrame) {
   ASSERT_EQ(r.walls.size(), 1u);
   EXPECT_EQ(r.walls[0], golden_walls());
   EXPECT_EQ(r.walls[0].opening_ahead_mm, -350);
+}
+
+TEST(BoardLink, NavFaultsEncodesToGoldenFrameAndBack) {
+  auto enc = make_encoder(kSourceNavBoard);
+  enc.set_next_sequence(4);
+  EXPECT_EQ(encode(enc, golden_nav_faults()), kGoldenNavFaults);
+  Recorder r;
+  Receiver rx(r);
+  rx.push(test::view(kGoldenNavFaults));
+  ASSERT_EQ(r.faults.size(), 1u);
+  EXPECT_EQ(r.faults[0], golden_nav_faults());
+  EXPECT_EQ(rx.bad_payloads(), 0u);
 }
 
 TEST(BoardLink, GoldenFramesDecode) {
@@ -160,6 +194,9 @@ std::vector<uint8_t> mixed_stream(Recorder& expected) {
   SlamCommand c{SlamCommandCode::kResetMap};
   add(encode(nav, c));
   expected.commands.push_back(c);
+  NavFaults f = golden_nav_faults();
+  add(encode(nav, f));
+  expected.faults.push_back(f);
   return bytes;
 }
 
@@ -208,6 +245,12 @@ TEST(BoardLink, OutOfRangeFieldsAreBadPayloads) {
   frames.push_back(encode(nav, n));
   SlamCommand c{static_cast<SlamCommandCode>(0)};
   frames.push_back(encode(nav, c));
+  NavFaults volts = golden_nav_faults();
+  volts.battery_mv = 20001;
+  frames.push_back(encode(nav, volts));
+  NavFaults bits = golden_nav_faults();
+  bits.flags = 0x10;
+  frames.push_back(encode(nav, bits));
   Recorder r;
   Receiver rx(r);
   for (auto& f : frames) rx.push(test::view(f));
@@ -225,7 +268,7 @@ TEST(BoardLink, CorruptedFramesCountedAndNeighboursSurvive) {
   Receiver rx(r);
   rx.push(test::view(bytes));
   const size_t total = expected.poses.size() + expected.walls.size() + expected.nav.size() + expected.slam.size() +
-                       expected.heartbeats.size() + expected.commands.size();
+                       expected.heartbeats.size() + expected.commands.size() + expected.faults.size();
   EXPECT_EQ(rx.messages(), total - 2);
   EXPECT_EQ(r.walls.size(), expected.walls.size() - 1);
   EXPECT_EQ(r.slam.size(), expected.slam.size() - 1);

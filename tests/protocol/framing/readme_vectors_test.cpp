@@ -74,7 +74,7 @@ TEST(ReadmeVectors, QuadLinkReadmeFramesDecode) {
   expect_good<quadlink::Receiver, QuadNull>("protocol/quadlink/README.md", 2);
 }
 TEST(ReadmeVectors, BoardLinkReadmeFramesDecode) {
-  expect_good<boardlink::Receiver, BoardNull>("protocol/boardlink/README.md", 3);
+  expect_good<boardlink::Receiver, BoardNull>("protocol/boardlink/README.md", 4);
 }
 TEST(ReadmeVectors, TelemetryReadmeFramesDecode) {
   expect_good<telemetry::Receiver, TeleNull>("protocol/telemetry/README.md", 3);

@@ -96,17 +96,18 @@ TEST(TelemetryMap, LineValidity) {
   EXPECT_FALSE((MapLineData{1, Axis::kY, kMaxCoordinateMm + 1, 0, 10, 2}).valid());
 }
 
-// Version 2 (README "Golden frames", tests/protocol/framing/tools/golden_frames.py).
-const std::vector<uint8_t> kGoldenLine = {0xA5, 0x5A, 0x03, 0x02, 0x02, 0x00, 0x20, 0x16, 0x2A, 0x00, 0x00,
-                                          0x00, 0x01, 0x07, 0x00, 0x01, 0x30, 0xF8, 0xFF, 0xFF, 0xF4, 0x01,
-                                          0x00, 0x00, 0x94, 0x11, 0x00, 0x00, 0x25, 0x00, 0x93, 0x7C};
-const std::vector<uint8_t> kGoldenText = {0xA5, 0x5A, 0x03, 0x02, 0x03, 0x01, 0x40, 0x11, 0xD2, 0x04,
-                                          0x00, 0x00, 0x02, 0x68, 0x65, 0x61, 0x64, 0x69, 0x6E, 0x67,
-                                          0x20, 0x6C, 0x6F, 0x73, 0x74, 0x08, 0x10};
+// Version 3 (README "Golden frames", tests/protocol/framing/tools/golden_frames.py).
+const std::vector<uint8_t> kGoldenLine = {
+    0xA5, 0x5A, 0x03, 0x03, 0x02, 0x00, 0x20, 0x16, 0x2A, 0x00, 0x00, 0x00, 0x01, 0x07, 0x00, 0x01,
+    0x30, 0xF8, 0xFF, 0xFF, 0xF4, 0x01, 0x00, 0x00, 0x94, 0x11, 0x00, 0x00, 0x25, 0x00, 0xF5, 0x69};
+const std::vector<uint8_t> kGoldenText = {
+    0xA5, 0x5A, 0x03, 0x03, 0x03, 0x01, 0x40, 0x11, 0xD2, 0x04, 0x00, 0x00, 0x02, 0x68, 0x65, 0x61,
+    0x64, 0x69, 0x6E, 0x67, 0x20, 0x6C, 0x6F, 0x73, 0x74, 0xD0, 0x7D};
 const std::vector<uint8_t> kGoldenFaults = {
-    0xA5, 0x5A, 0x03, 0x02, 0x02, 0x05, 0x41, 0x26, 0x60, 0xEA, 0x00, 0x00, 0x13, 0x00, 0x01, 0x00, 0x00,
-    0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00,
-    0x00, 0x00, 0x02, 0x00, 0x14, 0x00, 0x28, 0x00, 0x83, 0x00, 0x01, 0x00, 0x77, 0x62};
+    0xA5, 0x5A, 0x03, 0x03, 0x02, 0x05, 0x41, 0x30, 0x60, 0xEA, 0x00, 0x00, 0x13, 0x00, 0x01, 0x00,
+    0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00,
+    0x00, 0x00, 0x00, 0x00, 0x02, 0x00, 0x14, 0x00, 0x28, 0x00, 0x83, 0x00, 0x01, 0x00, 0x01, 0x00,
+    0x02, 0x00, 0x01, 0x00, 0x01, 0x00, 0x0C, 0x00, 0x9B, 0x4E};
 
 TEST(Telemetry, MapLineEncodesToGoldenFrameAndBack) {
   MapLine m{42, MapOp::kAdd, {7, Axis::kY, -2000, 500, 4500, 37}};
@@ -135,7 +136,7 @@ TEST(Telemetry, TextEventEncodesToGoldenFrameAndBack) {
   EXPECT_STREQ(r.texts[0].text, "heading lost");
 }
 
-TEST(Telemetry, FaultCountersVersion2EncodeToGoldenFrameAndBack) {
+TEST(Telemetry, FaultCountersVersion3EncodeToGoldenFrameAndBack) {
   FaultCounters f;
   f.stamp_ms = 60000;
   f[Fault::kLaserErrors] = 19;
@@ -145,6 +146,11 @@ TEST(Telemetry, FaultCountersVersion2EncodeToGoldenFrameAndBack) {
   f[Fault::kLaserFrozenScans] = 40;
   f[Fault::kLaserRepairedScans] = 131;
   f[Fault::kVehicleYawJumps] = 1;
+  f[Fault::kBaroStuck] = 1;
+  f[Fault::kBatteryLow] = 2;
+  f[Fault::kBatteryCritical] = 1;
+  f[Fault::kPilotTakeOvers] = 1;
+  f[Fault::kPilotManualTime] = 12;
   auto enc = make_encoder(kSourceSlamBoard);
   enc.set_next_sequence(5);
   EXPECT_EQ(encode(enc, f), kGoldenFaults);
@@ -153,13 +159,26 @@ TEST(Telemetry, FaultCountersVersion2EncodeToGoldenFrameAndBack) {
   rx.push(test::view(kGoldenFaults));
   ASSERT_EQ(r.faults.size(), 1u);
   EXPECT_EQ(r.faults[0], f);
-  // A version-1 frame (12 counters) is refused as a bad version, not misread.
+  // A version-2 frame (17 counters) is refused as a bad version, not misread.
   std::vector<uint8_t> v1 = kGoldenFaults;
-  v1[3] = 0x01;
+  v1[3] = 0x02;
   Receiver rx1(r);
   rx1.push(test::view(v1));
   EXPECT_EQ(r.faults.size(), 1u);
   EXPECT_EQ(rx1.frame_stats().bad_version, 1u);
+}
+
+TEST(Telemetry, EveryFaultCounterHasTheReadmesName) {
+  // The README's list, in wire order.
+  const char* const readme[] = {"laser_errors", "laser_timeouts", "quadlink_crc", "quadlink_dropped", "quadlink_gaps",
+                                "boardlink_crc", "boardlink_gaps", "uart_rx_overruns", "uart_tx_overruns",
+                                "slam_overruns", "map_full", "watchdog_resets", "laser_stamp_jumps",
+                                "laser_repeated_stamps", "laser_frozen_scans", "laser_repaired_scans",
+                                "vehicle_yaw_jumps", "baro_stuck", "battery_low", "battery_critical",
+                                "pilot_take_overs", "pilot_manual_ds"};
+  ASSERT_EQ(std::size(readme), kFaultCount);
+  for (size_t i = 0; i < kFaultCount; ++i) EXPECT_STREQ(fault_name(static_cast<Fault>(i)), readme[i]) << i;
+  EXPECT_EQ(fault_name(Fault::kCount), nullptr);
 }
 
 TEST(Telemetry, TextIsCutAt64AndEmptyTextIsAllowed) {

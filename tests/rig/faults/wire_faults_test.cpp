@@ -227,22 +227,18 @@ TEST(FaultPlan, VehicleSensorFaults) {
                   entry(1, "vehicle", "battery_sag", {{"drop_v", 1.5}}, 5.0)},
                  1, {}, t);
   devices::ar100b::VehicleSensors s;
+  EXPECT_FALSE(vehicle.barometer_stuck());
   plan.step(1.0);
+  EXPECT_TRUE(vehicle.barometer_stuck());  // the twin freezes its reading (Ar100b test)
   s.altitude_m = 1.0;
   plan.adjust_vehicle_sensors(s, 1.0);
-  EXPECT_DOUBLE_EQ(s.altitude_m, 1.0);
+  EXPECT_DOUBLE_EQ(s.altitude_m, 1.0);  // the truth is left alone: the reading freezes
   EXPECT_NEAR(s.yaw_rad, M_PI / 2, 1e-9);
   EXPECT_NEAR(s.battery_v, 11.1 - 1.5, 1e-9);
-  s = {};
-  s.altitude_m = 1.5;
   plan.step(1.5);
-  plan.adjust_vehicle_sensors(s, 1.5);
-  EXPECT_DOUBLE_EQ(s.altitude_m, 1.0);  // stuck at the value it had
-  s = {};
-  s.altitude_m = 1.7;
+  EXPECT_TRUE(vehicle.barometer_stuck());
   plan.step(2.5);
-  plan.adjust_vehicle_sensors(s, 2.5);
-  EXPECT_DOUBLE_EQ(s.altitude_m, 1.7);  // the barometer is back
+  EXPECT_FALSE(vehicle.barometer_stuck());  // the barometer is back
 }
 
 }  // namespace

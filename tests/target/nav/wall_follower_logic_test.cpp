@@ -252,6 +252,26 @@ TEST(WallFollowerLogic, DoneHoldsAndStaysDoneThroughAnOverride) {
   EXPECT_EQ(out.phase, MissionPhase::kDone);
 }
 
+TEST(WallFollowerLogic, EndNowHoldsWhereTheVehicleIsWithTheReasonGiven) {
+  auto f = following(at(0, 0, 0));
+  NavOutput out;
+  for (int i = 0; i < 5; ++i) out = f.step(at(0.06f * i, 0, 0), kDt);
+  ASSERT_EQ(out.phase, MissionPhase::kFollow);
+  ASSERT_GT(out.setpoint.vx_mps, 0.0f);
+  f.end_now(at(0.3f, 0.05f, 0.01f, 1.1f), MissionEndReason::kAborted);
+  out = f.step(at(0.32f, 0.05f, 0.01f, 1.1f), kDt);
+  EXPECT_EQ(out.phase, MissionPhase::kDone);
+  EXPECT_EQ(out.end_reason, MissionEndReason::kAborted);
+  EXPECT_TRUE(out.commanding);
+  EXPECT_FLOAT_EQ(out.setpoint.x_m, 0.3f);  // held where it was ended, not flown on
+  EXPECT_FLOAT_EQ(out.setpoint.y_m, 0.05f);
+  EXPECT_FLOAT_EQ(out.setpoint.z_m, 1.1f);
+  EXPECT_FLOAT_EQ(out.setpoint.vx_mps, 0.0f);
+  // A mission already over keeps its reason.
+  f.end_now(at(0.3f, 0.05f, 0.01f), MissionEndReason::kTimeLimit);
+  EXPECT_EQ(f.step(at(0.3f, 0.05f, 0.01f), kDt).end_reason, MissionEndReason::kAborted);
+}
+
 TEST(WallFollowerLogic, BadInputRepeatsTheLastOutputAndIsCounted) {
   auto f = following(at(0, 0, 0));
   const NavOutput good = f.step(at(1.0f, 0, 0), kDt);

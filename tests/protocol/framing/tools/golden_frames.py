@@ -38,12 +38,15 @@ VECTORS = {
         frame(2, 2, 2, 9, 0x10, struct.pack("<IiihhhBB", 5000, 2500, -1200, -785, 300, -40, 87, 0x03)),
         frame(2, 2, 3, 0, 0x20, struct.pack("<IBBihB", 5200, 4, 1, 1800, 12, 0x01)),
         frame(2, 2, 2, 10, 0x11, struct.pack("<IHHHHhB", 5000, 1480, 0, 2210, 4000, -350, 0x0D)),
+        # NavFaults (added within version 2)
+        frame(2, 2, 3, 4, 0x22, struct.pack("<I9HB", 41000, 1, 2, 1, 1, 12, 9874, 3, 17, 2, 0x06)),
     ],
     "protocol/telemetry/README.md": [
-        # version 2 (FaultCounters: 17 counters)
-        frame(3, 2, 2, 0, 0x20, struct.pack("<IB", 42, 1) + map_line(7, 1, -2000, 500, 4500, 37)),
-        frame(3, 2, 3, 1, 0x40, struct.pack("<IB", 1234, 2) + b"heading lost"),
-        frame(3, 2, 2, 5, 0x41, struct.pack("<I17H", 60000, 19, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 2, 20, 40, 131, 1)),
+        # version 3 (FaultCounters: 22 counters)
+        frame(3, 3, 2, 0, 0x20, struct.pack("<IB", 42, 1) + map_line(7, 1, -2000, 500, 4500, 37)),
+        frame(3, 3, 3, 1, 0x40, struct.pack("<IB", 1234, 2) + b"heading lost"),
+        frame(3, 3, 2, 5, 0x41, struct.pack("<I22H", 60000, 19, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 2, 20, 40, 131, 1,
+                                            1, 2, 1, 1, 12)),
     ],
     "protocol/lockstep/README.md": [
         frame(4, 1, 1, 3, 0x10, struct.pack("<QBQQQ", 1250000, 3, 4096, 620, 0)),

@@ -379,6 +379,30 @@ TEST(Ar100b, FailedSensorsClearTheirFlagsAndFreeze) {
   EXPECT_EQ(st.yaw_mrad, 100);
 }
 
+TEST(Ar100b, AStuckBarometerFreezesItsReadingButStaysValid) {
+  Bench b(Ar100bOptions{});  // the default sensor models: a noisy barometer
+  VehicleSensors s;
+  s.altitude_m = 1.0;
+  b.dev.set_sensors(s);
+  b.run_to(1.0);
+  const std::size_t live = b.icam.states.size();
+  ASSERT_GT(live, 10u);
+  EXPECT_NE(b.icam.states[live - 1].altitude_mm, b.icam.states[live - 2].altitude_mm);
+  b.dev.set_barometer_stuck(true);
+  s.altitude_m = 2.0;  // the vehicle climbs; the reading does not follow
+  b.dev.set_sensors(s);
+  b.run_to(2.0);
+  ASSERT_GT(b.icam.states.size(), live + 10);
+  for (std::size_t i = live; i < b.icam.states.size(); ++i) {
+    EXPECT_EQ(b.icam.states[i].altitude_mm, b.icam.states[live - 1].altitude_mm) << i;
+    EXPECT_EQ(b.icam.states[i].climb_rate_mm_s, 0) << i;
+    EXPECT_NE(b.icam.states[i].flags & ql::kFlagAltitudeValid, 0) << i;
+  }
+  b.dev.set_barometer_stuck(false);
+  b.run_to(3.0);
+  EXPECT_NEAR(b.icam.states.back().altitude_mm, 2000, 400);  // follows again (0.08 m noise)
+}
+
 TEST(Ar100b, WrongBoardBitRateGarblesBothWays) {
   Bench b(quiet_options());
   b.dev.board_bit_rate_changed(115200);
