@@ -55,14 +55,23 @@ icam_fault_mission(faults_room_stamp_jump TIMEOUT 120
   EXPECT "faults.hokuyo.stamp_jumps_sent==2" "${fw}.laser_stamp_jumps>=2")
 icam_fault_mission(faults_room_reboot_scip11 TIMEOUT 120 RECOVER_MAX_S 2
   EXPECT "faults.entries.reboot.scip11_replies>=1" "${fw}.laser_timeouts>=1")
-icam_fault_mission(faults_room_baro_stuck TIMEOUT 120)
-icam_fault_mission(faults_room_baro_noise TIMEOUT 120)
+# The nav board's VehicleHealth (target/apps/vehicle_health.h), through the board link's
+# NavFaults into the SLAM board's FaultCounters: a frozen barometer is one episode (the
+# altitude loop holds its trim meanwhile); 0.1 m of barometer noise is not a freeze.
+icam_fault_mission(faults_room_baro_stuck TIMEOUT 120 EXPECT "${fw}.baro_stuck==1")
+icam_fault_mission(faults_room_baro_noise TIMEOUT 120 EXPECT "${fw}.baro_stuck==0")
 icam_fault_mission(faults_room_yaw_jump TIMEOUT 120 EXPECT "${fw}.vehicle_yaw_jumps==1")
 # 80 deg: the SLAM board gates the IMU yaw change (max_vehicle_yaw_rate_rps), so the jump
 # does not steer the heading histogram's 90 deg ambiguity.
 icam_fault_mission(faults_room_yaw_jump_large TIMEOUT 120 EXPECT "${fw}.vehicle_yaw_jumps==1")
-icam_fault_mission(faults_room_battery_sag TIMEOUT 120)
-icam_fault_mission(faults_room_pilot_take_over TIMEOUT 120)
+# 0.75 V low: reported (battery_low), the lap goes on; 2 V low: critical, the nav board ends
+# the mission and holds (the scenario passes when the mission is not complete).
+icam_fault_mission(faults_room_battery_sag TIMEOUT 120 EXPECT "${fw}.battery_low==1" "${fw}.battery_critical==0")
+icam_fault_mission(faults_room_battery_critical TIMEOUT 120
+  EXPECT "${fw}.battery_critical==1" "${fw}.battery_low>=1")
+# One take-over of 1 s (5 control periods in manual: 1.0 s, in 0.1 s units).
+icam_fault_mission(faults_room_pilot_take_over TIMEOUT 120
+  EXPECT "${fw}.pilot_take_overs==1" "${fw}.pilot_manual_ds>=9" "${fw}.pilot_manual_ds<=12")
 # Shipped but out of CI, because the firmware does not survive them (fly them by hand with
 # `benchrig run fixtures/scenarios/NAME.yaml`; each file's header says what happens):
 # - faults_room_stuck_ranges_long (40 stuck scans, ~8 s): the SLAM board sees the copies
