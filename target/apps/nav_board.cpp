@@ -52,6 +52,7 @@ NavBoard::NavBoard(const NavBoardParams& params, hal::Uart& vehicle, hal::Uart& 
       heartbeat_(boardlink::kHeartbeatPeriodMs),
       faults_(boardlink::kNavFaultsPeriodMs),
       health_(params.health),
+      brake_(params.brake),
       sticks_(autopilot_.controller().hover_sticks()) {}
 
 void NavBoard::on_pose(const boardlink::Pose& m) {
@@ -182,7 +183,28 @@ void NavBoard::control_period(uint32_t now_ms) {
     // fly so the vehicle does not fall back to failsafe for link loss while we wait.
     out = autopilot_.hover();
     request = started_ && !manual ? quadlink::ModeRequest::kIcam : quadlink::ModeRequest::kKeep;
+    if (started_ && vehicle_ok && !manual) {
+      if (pose_was_ok_ && !pose_ok) {
+        // Just lost the pose: brake against the velocity the controllers had, then hover.
+        const control::HorizontalCascade& h = autopilot_.controller().horizontal();
+        brake_.start(h.vx_mps(), h.vy_mps());
+        brake_yaw_rad_ = in.yaw_rad;
+        brake_imu_yaw_mrad_ = v->yaw_mrad;
+      }
+      // The laser yaw at the loss, turned by what the IMU says the vehicle turned since.
+      const float yaw_rad = brake_yaw_rad_ + mrad_to_rad(static_cast<int16_t>(v->yaw_mrad - brake_imu_yaw_mrad_));
+      float u_x = 0.0f;
+      float u_y = 0.0f;
+      if (brake_.step(yaw_rad, dt_s, &u_x, &u_y)) {
+        out.sticks.u_x = u_x;
+        out.sticks.u_y = u_y;
+      }
+    } else {
+      brake_.stop();  // the pilot or nobody flies: nothing to brake
+    }
   }
+  if (pose_ok) brake_.stop();
+  pose_was_ok_ = pose_ok;
   sticks_ = out.send_sticks ? out.sticks : autopilot_.controller().hover_sticks();
   vehicle_.send_command(sticks_.u_x, sticks_.u_y, sticks_.u_z, sticks_.u_psi, request);
   send_nav_state(now_ms, out.nav, vehicle_ok, manual);

@@ -2,8 +2,9 @@
 // SLAM board, and nav::Autopilot (left-wall following → controllers → sticks) at 5 Hz. One
 // step(now) loop over its HAL, the same on a board and on the host.
 //
-// Safe states: a Pose flagged not valid (the SLAM board's laser fault: hover at once), no
-// valid pose from the SLAM board for boardlink::kPoseTimeoutMs, or no vehicle state
+// Safe states: a Pose flagged not valid (the SLAM board's laser fault: at once), no
+// valid pose from the SLAM board for boardlink::kPoseTimeoutMs → in flight, first a brake
+// against the velocity the controllers had (BlindBrake), then hover; no vehicle state
 // for vehicle_timeout_ms → hover sticks (zero tilt, zero climb, zero turn), commands and
 // heartbeats go on (quad link README); the pilot overriding → nothing commanded, estimates
 // kept, bumpless resume when given back (both in nav::Autopilot).
@@ -18,6 +19,7 @@
 #include <stdint.h>
 
 #include "protocol/boardlink/receiver.h"
+#include "target/apps/blind_brake.h"
 #include "target/apps/period.h"
 #include "target/apps/vehicle_health.h"
 #include "target/drivers/framed_port/framed_port.h"
@@ -38,6 +40,7 @@ struct NavBoardParams {
   uint32_t start_delay_ms = 1000;       // ms: wait for the first pose and state before take-off
   uint32_t vehicle_line_idle_ms = 20;   // ms: > one 106 B frame at 57600 8N1 (18.4 ms)
   VehicleHealthParams health{};         // barometer, battery and pilot checks
+  BlindBrakeParams brake{};             // the brake when the pose is lost in flight
 };
 
 class NavBoard final : private boardlink::Handler {
@@ -54,6 +57,7 @@ class NavBoard final : private boardlink::Handler {
   const control::Sticks& last_sticks() const { return sticks_; }
   const drivers::QuadLinkClient& vehicle_link() const { return vehicle_; }
   const VehicleHealth& health() const { return health_; }
+  const BlindBrake& brake() const { return brake_; }
   bool mission_aborted() const { return mission_aborted_; }
 
  private:
@@ -81,6 +85,10 @@ class NavBoard final : private boardlink::Handler {
   VehicleHealth health_;
   uint32_t states_checked_ = 0;     // VehicleStates VehicleHealth has seen
   float altitude_ref_m_ = 0.0f;     // the altitude setpoint of the last period
+  BlindBrake brake_;
+  bool pose_was_ok_ = false;        // the last period had a pose
+  float brake_yaw_rad_ = 0.0f;      // the laser yaw when the pose was lost
+  int16_t brake_imu_yaw_mrad_ = 0;  // the vehicle's IMU yaw then (its changes turn the brake)
 
   boardlink::Pose pose_{};
   uint32_t pose_rx_ms_ = 0;

@@ -72,14 +72,12 @@ icam_fault_mission(faults_room_battery_critical TIMEOUT 120
 # One take-over of 1 s (5 control periods in manual: 1.0 s, in 0.1 s units).
 icam_fault_mission(faults_room_pilot_take_over TIMEOUT 120
   EXPECT "${fw}.pilot_take_overs==1" "${fw}.pilot_manual_ds>=9" "${fw}.pilot_manual_ds<=12")
-# Shipped but out of CI, because the firmware does not survive them (fly them by hand with
-# `benchrig run fixtures/scenarios/NAME.yaml`; each file's header says what happens):
-# - faults_room_stuck_ranges_long (40 stuck scans, ~8 s): the SLAM board sees the copies
-#   (ScanHealth), flags the pose invalid and the nav board hovers at once, so there is no
-#   collision any more; but hover is zero tilt, not a brake: the vehicle coasts 1.6 m in the
-#   8 s blind, and the SLAM does not find that offset when the scans return (map mean error
-#   0.33 m, mission not complete). Needs a braking safe state (open loop from the last
-#   velocity) or a SLAM relocalisation after a gap.
+# 40 stuck scans (~8 s blind on the first leg): the SLAM board flags the pose invalid, the nav
+# board brakes against the velocity it had (target/apps/blind_brake.h: 0.3 m/s stopped in
+# about 1.3 s, 0.4 m travelled blind instead of 1.6 m coasting at zero tilt), hovers, and the
+# SLAM finds the offset when the scans return; the lap completes.
+icam_fault_mission(faults_room_stuck_ranges_long TIMEOUT 120
+  EXPECT "faults.entries.stuck_ranges.injected==40" "${fw}.laser_frozen_scans==40")
 
 # The pty integration once under AddressSanitizer and UndefinedBehaviorSanitizer: a second
 # build of benchrig and icam-host only (build_sanitized.cmake, in build/sanitized), then

@@ -3,5 +3,6 @@ icam_test(target_apps_tests
   SOURCES
     scan_health_test.cpp
     vehicle_health_test.cpp
+    blind_brake_test.cpp
   LIBS icam_target_apps
   LABELS target faults)
