@@ -15,6 +15,8 @@
 #include <sstream>
 #include <thread>
 #include <algorithm>
+#include <array>
+#include <map>
 
 #include "rig/cli/exit_codes.h"
 #include "rig/devices/ar100b/ar100b_device.h"
@@ -58,6 +60,7 @@ constexpr double kTruthPeriodS = 0.02;      // s: ground truth at 50 Hz (the iss
 constexpr double kMissionGraceS = 2.0;      // s: after "mission complete", let the last map arrive
 constexpr double kProgressPeriodS = 1.0;    // s of wall time between progress lines
 constexpr double kPartialReportPeriodS = 5.0;  // s of simulated time between interim reports
+constexpr double kPoseGapS = 0.5;  // s: 2.5 periods of the 5 Hz pose: a gap in the stream, not jitter
 constexpr int kMaintainPeriods = 10;           // wall clock: check the ports every this many periods
 
 std::filesystem::path default_icam_host() {
@@ -185,6 +188,8 @@ class Mission {
   std::size_t poses_recorded_ = 0;
   std::size_t crashes_seen_ = 0;
   std::optional<double> mission_complete_s_;
+  std::array<int, 3> last_firmware_status_{-1, -1, -1};  // mission, phase, slam
+  std::map<uint8_t, std::array<uint16_t, icam::telemetry::kFaultCount>> firmware_counters_seen_;
   bool aborted_ = false;
   std::string abort_reason_;
   std::string hokuyo_noise_note_;
@@ -510,6 +515,12 @@ void Mission::record_board_progress(double t_s) {
   const auto& poses = ground_->pose_track();
   for (; poses_recorded_ < poses.size(); ++poses_recorded_) {
     const auto& p = poses[poses_recorded_];
+    // A gap in the firmware's pose stream (it sends none while its laser is in a fault): the
+    // fault table's time to recover (scripts/fault_table.py) is measured from these.
+    if (poses_recorded_ > 0 && p.received_s - poses[poses_recorded_ - 1].received_s > kPoseGapS) {
+      const double from_s = poses[poses_recorded_ - 1].received_s;
+      record_->event(p.received_s, "firmware_pose_gap", {{"from_s", from_s}, {"gap_s", p.received_s - from_s}});
+    }
     char line[160];
     std::snprintf(line, sizeof line, "%.3f,%u,%.4f,%.4f,%.5f", p.received_s, p.stamp_ms, p.x_m, p.y_m, p.yaw_rad);
     record_->board_pose().line(line);
@@ -520,6 +531,26 @@ void Mission::record_board_progress(double t_s) {
     slam_step_us_max_ = std::max(slam_step_us_max_, static_cast<double>(st->cycle_time_us));
     const TruePose p = history_.at(st->stamp_ms / 1000.0);
     scans_used_.push_back({st->stamp_ms / 1000.0, p.x_m, p.y_m});
+  }
+  // The firmware's own view, for the fault table: each change of its MissionStatus and each
+  // rise of one of its FaultCounters (both 1 Hz on the telemetry).
+  if (const auto& ms = ground_->mission_status(); ms) {
+    const std::array<int, 3> status{static_cast<int>(ms->mission), static_cast<int>(ms->phase),
+                                    static_cast<int>(ms->slam)};
+    if (status != last_firmware_status_) {
+      last_firmware_status_ = status;
+      record_->event(t_s, "firmware_status", {{"mission", status[0]}, {"phase", status[1]}, {"slam", status[2]}});
+    }
+  }
+  for (const auto& [source, fc] : ground_->fault_counters()) {
+    auto& seen = firmware_counters_seen_[source];
+    for (std::size_t i = 0; i < icam::telemetry::kFaultCount; ++i) {
+      if (fc.counters[i] <= seen[i]) continue;
+      record_->event(t_s, "firmware_fault", {{"source", source},
+                                             {"counter", icam::telemetry::fault_name(static_cast<icam::telemetry::Fault>(i))},
+                                             {"value", fc.counters[i]}, {"was", seen[i]}});
+      seen[i] = fc.counters[i];
+    }
   }
   if (!mission_complete_s_) {
     if (const auto& ms = ground_->mission_status(); ms && ms->mission == icam::telemetry::MissionState::kComplete) {
