@@ -31,6 +31,10 @@ function(icam_fault_mission name)
   set_tests_properties(faults.${name} PROPERTIES LABELS "faults;mission" TIMEOUT ${F_TIMEOUT})
 endfunction()
 set(fw faults.firmware_fault_counters.2)  # the SLAM board's FaultCounters
+# The fault table's tool (scripts/fault_table) on hand-made run folders.
+add_test(NAME faults.fault_table
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/fault_table_test.py ${PROJECT_SOURCE_DIR}/scripts/fault_table)
+set_tests_properties(faults.fault_table PROPERTIES LABELS "faults;rig")
 # exp1 with 1e-3 byte errors on every wire: the SCIP client repairs damaged data lines
 # (max_repaired_lines) instead of dropping the block, and a damaged block is not a stall.
 icam_fault_mission(faults_exp1_byte_errors EXPECT "${fw}.laser_repaired_scans>=50")
