@@ -77,8 +77,8 @@ icam_fault_mission(faults_room_battery_critical TIMEOUT 120
 icam_fault_mission(faults_room_pilot_take_over TIMEOUT 120
   EXPECT "${fw}.pilot_take_overs==1" "${fw}.pilot_manual_ds>=9" "${fw}.pilot_manual_ds<=12")
 # 40 stuck scans (~8 s blind on the first leg): the SLAM board flags the pose invalid, the nav
-# board brakes against the velocity it had (target/apps/blind_brake.h: 0.3 m/s stopped in
-# about 1.3 s, 0.4 m travelled blind instead of 1.6 m coasting at zero tilt), hovers, and the
+# board brakes against the velocity it had (target/apps/blind_brake.h: 0.3 m/s below 0.05 m/s
+# in 1.4 s, 0.42 m travelled blind instead of 1.6 m coasting at zero tilt), hovers, and the
 # SLAM finds the offset when the scans return; the lap completes.
 icam_fault_mission(faults_room_stuck_ranges_long TIMEOUT 120
   EXPECT "faults.entries.stuck_ranges.injected==40" "${fw}.laser_frozen_scans==40")
