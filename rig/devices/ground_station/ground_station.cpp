@@ -171,13 +171,10 @@ void GroundStation::on_checksum(const tl::MapChecksum& m) {
 }
 
 std::string fault_name(std::size_t index) {
-  static const char* const kNames[] = {"laser_errors", "laser_timeouts", "quadlink_crc", "quadlink_dropped",
-                                       "quadlink_gaps", "boardlink_crc", "boardlink_gaps", "uart_rx_overruns",
-                                       "uart_tx_overruns", "slam_overruns", "map_full", "watchdog_resets",
-                                       "laser_stamp_jumps", "laser_repeated_stamps", "laser_frozen_scans",
-                                       "laser_repaired_scans", "vehicle_yaw_jumps"};
-  static_assert(std::size(kNames) == tl::kFaultCount, "one name per telemetry::Fault");
-  return index < std::size(kNames) ? kNames[index] : "fault_" + std::to_string(index);
+  // One name table: protocol/telemetry's (the README's names); an index beyond it is a newer
+  // board's counter, named by its number rather than dropped.
+  const char* name = index < tl::kFaultCount ? tl::fault_name(static_cast<tl::Fault>(index)) : nullptr;
+  return name != nullptr ? name : "fault_" + std::to_string(index);
 }
 
 }  // namespace rig::devices::ground_station
