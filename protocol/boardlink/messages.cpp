@@ -116,6 +116,8 @@ void NavState::write(Writer& w) const {
   w.i32(altitude_mm);
   w.i16(vehicle_yaw_mrad);
   w.u8(flags);
+  w.i16(vx_mm_s);
+  w.i16(vy_mm_s);
 }
 bool NavState::read(ByteView p) {
   Reader r(p);
@@ -127,12 +129,14 @@ bool NavState::read(ByteView p) {
   altitude_mm = r.i32();
   vehicle_yaw_mrad = r.i16();
   flags = r.u8();
+  vx_mm_s = r.i16();
+  vy_mm_s = r.i16();
   return r.done() && ph <= 7 && mi <= 3 && in(altitude_mm, -10000, 200000) && in(vehicle_yaw_mrad, -3142, 3142) &&
-         (flags & ~kNavFlagsMask) == 0;
+         (flags & ~kNavFlagsMask) == 0 && in(vx_mm_s, -5000, 5000) && in(vy_mm_s, -5000, 5000);
 }
 bool NavState::operator==(const NavState& o) const {
   return stamp_ms == o.stamp_ms && phase == o.phase && mission == o.mission && altitude_mm == o.altitude_mm &&
-         vehicle_yaw_mrad == o.vehicle_yaw_mrad && flags == o.flags;
+         vehicle_yaw_mrad == o.vehicle_yaw_mrad && flags == o.flags && vx_mm_s == o.vx_mm_s && vy_mm_s == o.vy_mm_s;
 }
 
 void SlamCommand::write(Writer& w) const { w.u8(static_cast<uint8_t>(command)); }

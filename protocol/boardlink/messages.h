@@ -10,7 +10,7 @@
 namespace icam::boardlink {
 
 constexpr framing::LinkId kLink = framing::LinkId::kBoardLink;
-constexpr uint8_t kVersion = 2;  // 2: Walls.opening_ahead_mm is signed
+constexpr uint8_t kVersion = 3;  // 2: Walls.opening_ahead_mm is signed; 3: measured axes, nav velocity
 constexpr uint32_t kBitRate = 115200;  // 8N1: 11520 bytes/s
 
 constexpr uint8_t kSourceSlamBoard = 0x02;
@@ -41,7 +41,11 @@ enum class SlamCommandCode : uint8_t { kStart = 1, kStop = 2, kResetMap = 3 };
 // Pose.flags
 constexpr uint8_t kPoseValid = 0x01;
 constexpr uint8_t kPoseMapUpdated = 0x02;  // this pose closed a 1 Hz SLAM step
-constexpr uint8_t kPoseFlagsMask = 0x03;
+// The scan measured x (a wall across x within reach); clear: x is the SLAM's prediction, and
+// its difference is no velocity. Same for y.
+constexpr uint8_t kPoseXMeasured = 0x04;
+constexpr uint8_t kPoseYMeasured = 0x08;
+constexpr uint8_t kPoseFlagsMask = 0x0F;
 // Walls.flags
 constexpr uint8_t kWallLeftValid = 0x01;
 constexpr uint8_t kWallFrontValid = 0x02;
@@ -51,7 +55,11 @@ constexpr uint8_t kWallFlagsMask = 0x0F;
 // NavState.flags
 constexpr uint8_t kNavVehicleLinkOk = 0x01;
 constexpr uint8_t kNavPauseSlam = 0x02;  // pause requested for another reason than turning
-constexpr uint8_t kNavFlagsMask = 0x03;
+constexpr uint8_t kNavVelocityValid = 0x04;  // vx/vy hold the nav board's velocity estimate
+// At least one axis of that velocity is dead reckoning (the SLAM does not measure it): the
+// SLAM board takes velocity · dt as its motion prior, so the map moves with the vehicle.
+constexpr uint8_t kNavDeadReckoning = 0x08;
+constexpr uint8_t kNavFlagsMask = 0x0F;
 
 struct Heartbeat {  // both ways, 1 Hz
   static constexpr uint8_t kId = 0x01;
@@ -112,13 +120,15 @@ struct SlamState {  // SLAM -> nav, 1 Hz
 
 struct NavState {  // nav -> SLAM, 5 Hz
   static constexpr uint8_t kId = 0x20;
-  static constexpr uint8_t kMaxLength = 13;
+  static constexpr uint8_t kMaxLength = 17;
   uint32_t stamp_ms = 0;
   FlightPhase phase = FlightPhase::kOnGround;
   MissionState mission = MissionState::kIdle;
   int32_t altitude_mm = 0;         // from the vehicle's barometer, [-10000, 200000]
   int16_t vehicle_yaw_mrad = 0;    // the vehicle's IMU yaw (a cross-check only), [-3142, 3142]
   uint8_t flags = 0;               // kNav* bits
+  int16_t vx_mm_s = 0;             // world-frame velocity estimate (kNavVelocityValid), [-5000, 5000]
+  int16_t vy_mm_s = 0;
   bool slam_should_pause() const { return phase == FlightPhase::kTurnOnSpot || (flags & kNavPauseSlam) != 0; }
   void write(framing::Writer& w) const;
   bool read(ByteView payload);

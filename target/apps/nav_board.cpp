@@ -1,5 +1,7 @@
 #include "target/apps/nav_board.h"
 
+#include <math.h>
+
 namespace icam::apps {
 
 namespace {
@@ -10,6 +12,15 @@ constexpr uint32_t kBoardLinkIdleMs = 20;
 namespace {
 float mm_to_m(int32_t mm) { return static_cast<float>(mm) * 0.001f; }
 float mrad_to_rad(int16_t mrad) { return static_cast<float>(mrad) * 0.001f; }
+constexpr float kMmPerM = 1000.0f;
+constexpr float kMaxWireSpeed_mm_s = 5000.0f;  // the NavState velocity fields' range
+int16_t speed_mm_s(float mps) {
+  const float mm_s = mps * kMmPerM;
+  if (!isfinite(mm_s)) return 0;
+  if (mm_s < -kMaxWireSpeed_mm_s) return static_cast<int16_t>(-kMaxWireSpeed_mm_s);
+  if (mm_s > kMaxWireSpeed_mm_s) return static_cast<int16_t>(kMaxWireSpeed_mm_s);
+  return static_cast<int16_t>(lroundf(mm_s));
+}
 
 // What the SLAM board is told. It pauses its map update only while the vehicle turns on the
 // spot (paper, section 5), i.e. while the follower says `turning`; flying to the left-turn
@@ -93,6 +104,13 @@ nav::NavInput NavBoard::nav_input(uint32_t now_ms, bool manual) const {
   in.y_m = mm_to_m(pose_.y_mm);
   in.yaw_rad = mrad_to_rad(pose_.yaw_mrad);
   in.z_m = v != nullptr ? mm_to_m(v->altitude_mm) : 0.0f;
+  in.x_measured = (pose_.flags & boardlink::kPoseXMeasured) != 0;
+  in.y_measured = (pose_.flags & boardlink::kPoseYMeasured) != 0;
+  in.attitude_valid = v != nullptr;
+  in.pose_stamp_ms = pose_.stamp_ms;
+  in.pose_stamped = true;
+  in.roll_rad = v != nullptr ? mrad_to_rad(v->roll_mrad) : 0.0f;
+  in.pitch_rad = v != nullptr ? mrad_to_rad(v->pitch_mrad) : 0.0f;
   in.manual = manual;
   in.walls_fresh = have_walls_ && (now_ms - walls_rx_ms_) < params_.walls_fresh_ms;
   in.walls.left_valid = (walls_.flags & boardlink::kWallLeftValid) != 0;
@@ -152,6 +170,15 @@ void NavBoard::send_nav_state(uint32_t now_ms, const nav::NavOutput& out, bool v
   ns.vehicle_yaw_mrad = v != nullptr ? v->yaw_mrad : 0;
   // The turn itself is the phase (kTurnOnSpot); the pause flag is for other reasons.
   ns.flags = static_cast<uint8_t>(vehicle_ok ? boardlink::kNavVehicleLinkOk : 0);
+  // The controllers' velocity: on an axis the SLAM does not measure it is dead reckoning,
+  // which the SLAM board then takes as its motion prior (boardlink README, version 3).
+  if (started_) {
+    const control::VelocityEstimator& ve = autopilot_.controller().horizontal().velocity();
+    ns.vx_mm_s = speed_mm_s(ve.vx_mps());
+    ns.vy_mm_s = speed_mm_s(ve.vy_mps());
+    ns.flags = static_cast<uint8_t>(ns.flags | boardlink::kNavVelocityValid |
+                                    (ve.x_dead_reckoning() || ve.y_dead_reckoning() ? boardlink::kNavDeadReckoning : 0));
+  }
   board_tx_.send(ns);
 }
 

@@ -12,6 +12,8 @@ constexpr uint32_t kBoardLinkIdleMs = 20;
 namespace {
 constexpr float kQuarterTurnRad = 1.57079632679f;
 constexpr float kHalfTurnRad = 3.14159265359f;
+constexpr float kSecondsPerMs = 0.001f;
+constexpr float kMetresPerMm = 0.001f;
 
 int32_t metres_to_mm(float m) { return static_cast<int32_t>(lroundf(m * 1000.0f)); }
 int16_t rad_to_mrad(float rad) {
@@ -174,7 +176,23 @@ void SlamBoard::process_scan(uint32_t now_ms) {
   const bool map_due = !mapped_once_ || (now_ms - last_map_ms_) >= params_.map_period_ms;
   const bool laser_ok = scan_health_.healthy();
   const bool update_map = map_due && !turning && laser_ok;
-  const slam::StepResult result = slam_.step(scan, yaw_rad, view.board_stamp_ms, update_map);
+  // While the nav board dead-reckons an axis the scan does not measure, its velocity is the
+  // motion prior: otherwise that axis' position is the SLAM's own constant-velocity guess,
+  // which has never seen the motion (boardlink README, "Measured axes").
+  const bool dead_reckoning = nav_fresh && (nav_.flags & boardlink::kNavVelocityValid) != 0 &&
+                              (nav_.flags & boardlink::kNavDeadReckoning) != 0 && have_scan_stamp_;
+  slam::StepResult result;
+  if (dead_reckoning) {
+    const float dt_s = static_cast<float>(view.board_stamp_ms - last_scan_stamp_ms_) * kSecondsPerMs;
+    slam::MotionPrior prior;
+    prior.dx_m = static_cast<float>(nav_.vx_mm_s) * kMetresPerMm * dt_s;
+    prior.dy_m = static_cast<float>(nav_.vy_mm_s) * kMetresPerMm * dt_s;
+    result = slam_.step(scan, yaw_rad, view.board_stamp_ms, update_map, prior);
+  } else {
+    result = slam_.step(scan, yaw_rad, view.board_stamp_ms, update_map);
+  }
+  last_scan_stamp_ms_ = view.board_stamp_ms;
+  have_scan_stamp_ = true;
   const uint32_t t1_us = clock_.profile_us();
   ++scans_used_;
   if (result.map_updated) {
@@ -221,7 +239,9 @@ void SlamBoard::process_scan(uint32_t now_ms) {
   bp.vy_mm_s = clamp_speed_mm_s(slam_.velocity_y_mps());
   bp.quality = heading.valid && laser_ok ? heading_quality_ : 0;
   bp.flags = static_cast<uint8_t>((laser_ok ? boardlink::kPoseValid : 0) |
-                                  (result.map_updated ? boardlink::kPoseMapUpdated : 0));
+                                  (result.map_updated ? boardlink::kPoseMapUpdated : 0) |
+                                  (result.x_constrained ? boardlink::kPoseXMeasured : 0) |
+                                  (result.y_constrained ? boardlink::kPoseYMeasured : 0));
   board_tx_.send(bp);
 
   boardlink::Walls bw;

@@ -119,6 +119,8 @@ class SlamBoard final : private boardlink::Handler {
   boardlink::NavState nav_{};
   uint32_t nav_rx_ms_ = 0;
   bool have_nav_ = false;
+  uint32_t last_scan_stamp_ms_ = 0;  // the previous scan's stamp (the motion prior's dt)
+  bool have_scan_stamp_ = false;
   uint32_t last_map_ms_ = 0;
   bool mapped_once_ = false;
   bool started_ = false;

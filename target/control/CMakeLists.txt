@@ -3,6 +3,7 @@ icam_firmware_library(icam_target_control
   derivative_filter.cpp
   pid_axis.cpp
   dead_zone.cpp
+  velocity_estimator.cpp
   horizontal_cascade.cpp
   flight_controller.cpp
   param_check.cpp)

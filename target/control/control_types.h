@@ -1,6 +1,7 @@
 // What goes into and out of the flight controllers, shared with target/nav (which produces
 // setpoints) and the nav board app (which sends sticks over the quad link).
 #pragma once
+#include <stdint.h>
 
 namespace icam::control {
 
@@ -20,6 +21,17 @@ struct Measurement {
   float y_m = 0.0f;
   float z_m = 0.0f;
   float yaw_rad = 0.0f;
+  // Whether the SLAM measured x / y this period (false: the position is its prediction, see
+  // velocity_estimator.h), and the vehicle's attitude for dead reckoning.
+  bool x_measured = true;
+  bool y_measured = true;
+  float roll_rad = 0.0f;
+  float pitch_rad = 0.0f;
+  bool attitude_valid = false;
+  // The SLAM pose's stamp (ms, wraps): the velocity is differenced only on a new pose, over
+  // the stamps' interval. stamped false: every period is a new position.
+  uint32_t stamp_ms = 0;
+  bool stamped = false;
 };
 
 // World-frame setpoint. The horizontal part is a position plus a velocity feed-forward:

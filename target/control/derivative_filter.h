@@ -15,6 +15,8 @@ class DerivativeFilter {
   void set_filter(float filter_s) { filter_s_ = filter_s; }
   // Forgets the history: the next sample only sets the memory and reads a rate of 0.
   void reset() { primed_ = false; rate_ = 0.0f; }
+  // Starts afresh from `value` with a known rate (the signal jumped: a jump is not a rate).
+  void prime(float value, float rate) { last_ = value; rate_ = rate; primed_ = true; }
   // Feeds one sample taken dt_s after the previous one; returns the filtered rate (unit/s).
   // `delta` overrides value - previous when the caller knows better (angles on the circle).
   float update(float value, float dt_s);

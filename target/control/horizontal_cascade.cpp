@@ -2,6 +2,8 @@
 
 #include <math.h>
 
+#include "target/control/angle.h"
+
 
 namespace icam::control {
 
@@ -20,8 +22,7 @@ void limit_norm(float* a, float* b, float limit) {
 
 HorizontalCascade::HorizontalCascade(const HorizontalCascadeParams& params)
     : params_(params),
-      vx_(params.velocity_filter_s),
-      vy_(params.velocity_filter_s),
+      velocity_(params.velocity_estimate),
       pos_x_(params.position),
       pos_y_(params.position),
       vel_x_(params.velocity),
@@ -38,10 +39,23 @@ BodyStick HorizontalCascade::step(const Setpoint& sp, const Measurement& m, floa
   float vx_sp = 0.0f;
   float vy_sp = 0.0f;
   velocity_setpoint(sp, m, dt_s, &vx_sp, &vy_sp);
-  const float vx = vx_.update(m.x_m, dt_s);
-  const float vy = vy_.update(m.y_m, dt_s);
-  float ax = vel_x_.step(vx_sp, vx, dt_s);
-  float ay = vel_y_.step(vy_sp, vy, dt_s);
+  velocity_.update(velocity_input(m), dt_s);
+  const float vx = velocity_.vx_mps();
+  const float vy = velocity_.vy_mps();
+  float ax = 0.0f;
+  float ay = 0.0f;
+  if (velocity_.x_dead_reckoning()) {
+    ax = clampf(vel_x_.step_holding_integral(vx_sp, vx, dt_s), -params_.dead_reckoning_max_stick,
+                params_.dead_reckoning_max_stick);
+  } else {
+    ax = vel_x_.step(vx_sp, vx, dt_s);
+  }
+  if (velocity_.y_dead_reckoning()) {
+    ay = clampf(vel_y_.step_holding_integral(vy_sp, vy, dt_s), -params_.dead_reckoning_max_stick,
+                params_.dead_reckoning_max_stick);
+  } else {
+    ay = vel_y_.step(vy_sp, vy, dt_s);
+  }
   limit_norm(&ax, &ay, params_.max_stick);
   // World → body: rotate by −yaw.
   const float c = cosf(m.yaw_rad);
@@ -49,18 +63,31 @@ BodyStick HorizontalCascade::step(const Setpoint& sp, const Measurement& m, floa
   return BodyStick{c * ax + s * ay, -s * ax + c * ay};
 }
 
+VelocityInput HorizontalCascade::velocity_input(const Measurement& m) {
+  VelocityInput in;
+  in.x_m = m.x_m;
+  in.y_m = m.y_m;
+  in.yaw_rad = m.yaw_rad;
+  in.x_measured = m.x_measured;
+  in.y_measured = m.y_measured;
+  in.roll_rad = m.roll_rad;
+  in.pitch_rad = m.pitch_rad;
+  in.attitude_valid = m.attitude_valid;
+  in.stamp_ms = m.stamp_ms;
+  in.stamped = m.stamped;
+  return in;
+}
+
 void HorizontalCascade::observe(const Measurement& m, float dt_s) {
-  vx_.update(m.x_m, dt_s);
-  vy_.update(m.y_m, dt_s);
+  velocity_.update(velocity_input(m), dt_s);
   pos_x_.observe(m.x_m, dt_s);
   pos_y_.observe(m.y_m, dt_s);
-  vel_x_.observe(vx_.rate(), dt_s);
-  vel_y_.observe(vy_.rate(), dt_s);
+  vel_x_.observe(velocity_.vx_mps(), dt_s);
+  vel_y_.observe(velocity_.vy_mps(), dt_s);
 }
 
 void HorizontalCascade::reset() {
-  vx_.reset();
-  vy_.reset();
+  velocity_.reset();
   pos_x_.reset();
   pos_y_.reset();
   vel_x_.reset();

@@ -16,6 +16,13 @@ constexpr float kMinSpeed_mps = 0.1f;
 constexpr float kMaxSpeed_mps = 2.0f;
 constexpr float kMaxVelocityFilter_s = 1.0f;
 constexpr float kMinStick = 0.1f;
+constexpr float kMinDeadReckoningStick = 0.05f;
+constexpr float kMinGravity_mps2 = 9.7f;
+constexpr float kMaxGravity_mps2 = 9.9f;
+constexpr float kMaxDrag_per_m = 2.0f;
+constexpr float kMinDeadReckonedSpeed_mps = 0.5f;
+constexpr float kMaxDeadReckonedSpeed_mps = 5.0f;
+constexpr float kMinPoseVelocityGain = 0.05f;
 constexpr float kMaxStick = 1.0f;
 constexpr float kMinMaxDt_s = 0.2f;
 constexpr float kMaxMaxDt_s = 5.0f;
@@ -54,12 +61,27 @@ ParamIssue check(const DeadZoneParams& p, const char* field) {
   return {};
 }
 
+ParamIssue check(const VelocityEstimatorParams& p) {
+  ICAM_RETURN_IF_BAD(check_range(p.velocity_filter_s, 0.0f, kMaxVelocityFilter_s,
+                                 "horizontal.velocity_estimate.velocity_filter_s"));
+  ICAM_RETURN_IF_BAD(check_range(p.gravity_mps2, kMinGravity_mps2, kMaxGravity_mps2,
+                                 "horizontal.velocity_estimate.gravity_mps2"));
+  ICAM_RETURN_IF_BAD(check_range(p.drag_per_m, 0.0f, kMaxDrag_per_m, "horizontal.velocity_estimate.drag_per_m"));
+  ICAM_RETURN_IF_BAD(check_range(p.max_speed_mps, kMinDeadReckonedSpeed_mps, kMaxDeadReckonedSpeed_mps,
+                                 "horizontal.velocity_estimate.max_speed_mps"));
+  ICAM_RETURN_IF_BAD(check_range(p.pose_velocity_gain, kMinPoseVelocityGain, 1.0f,
+                                 "horizontal.velocity_estimate.pose_velocity_gain"));
+  return {};
+}
+
 ParamIssue check(const HorizontalCascadeParams& p) {
   ICAM_RETURN_IF_BAD(check(p.position, "horizontal.position"));
   ICAM_RETURN_IF_BAD(check(p.velocity, "horizontal.velocity"));
   ICAM_RETURN_IF_BAD(check_range(p.max_speed_mps, kMinSpeed_mps, kMaxSpeed_mps, "horizontal.max_speed_mps"));
-  ICAM_RETURN_IF_BAD(check_range(p.velocity_filter_s, 0.0f, kMaxVelocityFilter_s, "horizontal.velocity_filter_s"));
+  ICAM_RETURN_IF_BAD(check(p.velocity_estimate));
   ICAM_RETURN_IF_BAD(check_range(p.max_stick, kMinStick, kMaxStick, "horizontal.max_stick"));
+  ICAM_RETURN_IF_BAD(check_range(p.dead_reckoning_max_stick, kMinDeadReckoningStick, kMaxStick,
+                                 "horizontal.dead_reckoning_max_stick"));
   return {};
 }
 

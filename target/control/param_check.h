@@ -23,6 +23,7 @@ struct ParamIssue {
 
 ParamIssue check(const PidAxisParams& p, const char* prefix_field = "pid");
 ParamIssue check(const DeadZoneParams& p, const char* prefix_field = "dead_zone");
+ParamIssue check(const VelocityEstimatorParams& p);
 ParamIssue check(const HorizontalCascadeParams& p);
 ParamIssue check(const FlightControllerParams& p);
 

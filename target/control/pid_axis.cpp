@@ -11,6 +11,11 @@ float PidAxis::step(float setpoint, float measurement, float dt_s) {
   return step_error(setpoint - measurement, rate, dt_s);
 }
 
+float PidAxis::step_holding_integral(float setpoint, float measurement, float dt_s) {
+  const float rate = rate_.update(measurement, dt_s);
+  return step_error(setpoint - measurement, rate, dt_s, false);
+}
+
 float PidAxis::step_angle(float setpoint_rad, float measurement_rad, float dt_s) {
   // The last measurement lives in the filter; differencing on the circle needs it back.
   const float rate = rate_.primed()
@@ -29,10 +34,10 @@ void PidAxis::observe_angle(float measurement_rad, float dt_s) {
   }
 }
 
-float PidAxis::step_error(float error, float measured_rate, float dt_s) {
+float PidAxis::step_error(float error, float measured_rate, float dt_s, bool may_integrate) {
   const float p = params_.kp * error;
   const float d = -params_.kd_s * measured_rate;
-  if (dt_s > 0.0f && params_.ki_per_s > 0.0f) {
+  if (may_integrate && dt_s > 0.0f && params_.ki_per_s > 0.0f) {
     const float increment = params_.ki_per_s * error * dt_s;
     bool integrate = true;
     if (params_.anti_windup == AntiWindup::kConditionalIntegration) {

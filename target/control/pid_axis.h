@@ -43,6 +43,9 @@ class PidAxis {
 
   // One controller period on a linear axis (metres, m/s).
   float step(float setpoint, float measurement, float dt_s);
+  // The same with the integral held where it is (the measurement is an estimate that must
+  // not teach the trim: a dead-reckoned velocity).
+  float step_holding_integral(float setpoint, float measurement, float dt_s);
   // One period on an angular axis: the error and the measured change are taken on the circle.
   float step_angle(float setpoint_rad, float measurement_rad, float dt_s);
   // Keeps the derivative memory current without acting (the pilot flies).
@@ -60,7 +63,7 @@ class PidAxis {
   const PidAxisParams& params() const { return params_; }
 
  private:
-  float step_error(float error, float measured_rate, float dt_s);
+  float step_error(float error, float measured_rate, float dt_s, bool may_integrate = true);
   float integral_min() const;
   float integral_max() const;
 

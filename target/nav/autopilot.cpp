@@ -15,7 +15,14 @@ void Autopilot::start(const NavInput& in) {
 AutopilotOutput Autopilot::step(const NavInput& in, float dt_s, const control::Sticks* pilot_sticks) {
   AutopilotOutput out;
   out.nav = follower_.step(in, dt_s);
-  const control::Measurement m{in.x_m, in.y_m, in.z_m, in.yaw_rad};
+  control::Measurement m{in.x_m, in.y_m, in.z_m, in.yaw_rad};
+  m.x_measured = in.x_measured;
+  m.y_measured = in.y_measured;
+  m.roll_rad = in.roll_rad;
+  m.pitch_rad = in.pitch_rad;
+  m.attitude_valid = in.attitude_valid;
+  m.stamp_ms = in.pose_stamp_ms;
+  m.stamped = in.pose_stamped;
   if (!out.nav.commanding) {
     controller_.observe(m, dt_s);
     vehicle_sticks_ = pilot_sticks != nullptr ? *pilot_sticks : controller_.hover_sticks();

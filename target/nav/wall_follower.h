@@ -59,6 +59,15 @@ struct NavInput {
   WallReport walls{};
   bool walls_fresh = false;
   bool manual = false;
+  // For the controllers (control::Measurement): which axes the SLAM measured, and the
+  // vehicle's attitude (quad link) to dead-reckon the others.
+  bool x_measured = true;
+  bool y_measured = true;
+  float roll_rad = 0.0f;
+  float pitch_rad = 0.0f;
+  bool attitude_valid = false;
+  uint32_t pose_stamp_ms = 0;  // the SLAM pose's scan stamp (ms, wraps)
+  bool pose_stamped = false;
 };
 
 struct NavOutput {

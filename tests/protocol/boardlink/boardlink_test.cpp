@@ -48,7 +48,7 @@ Pose golden_pose() {
   p.vx_mm_s = 300;
   p.vy_mm_s = -40;
   p.quality = 87;
-  p.flags = kPoseValid | kPoseMapUpdated;
+  p.flags = kPoseValid | kPoseMapUpdated | kPoseYMeasured;  // x not measured
   return p;
 }
 
@@ -59,20 +59,17 @@ NavState golden_nav() {
   n.mission = MissionState::kRunning;
   n.altitude_mm = 1800;
   n.vehicle_yaw_mrad = 12;
-  n.flags = kNavVehicleLinkOk;
+  n.flags = kNavVehicleLinkOk | kNavVelocityValid | kNavDeadReckoning;
+  n.vx_mm_s = 250;
+  n.vy_mm_s = -30;
   return n;
 }
 
-// Version 2 frames from the README (Python struct.pack + binascii.crc_hqx).
-const std::vector<uint8_t> kGoldenPose = {0xA5, 0x5A, 0x02, 0x02, 0x02, 0x09, 0x10, 0x14, 0x88, 0x13,
-                                          0x00, 0x00, 0xC4, 0x09, 0x00, 0x00, 0x50, 0xFB, 0xFF, 0xFF,
-                                          0xEF, 0xFC, 0x2C, 0x01, 0xD8, 0xFF, 0x57, 0x03, 0xD1, 0x4A};
-const std::vector<uint8_t> kGoldenNav = {0xA5, 0x5A, 0x02, 0x02, 0x03, 0x00, 0x20, 0x0D, 0x50, 0x14, 0x00, 0x00,
-                                         0x04, 0x01, 0x08, 0x07, 0x00, 0x00, 0x0C, 0x00, 0x01, 0xD0, 0xBD};
+// Version 3 frames from the README (Python struct.pack + binascii.crc_hqx).
+const std::vector<uint8_t> kGoldenPose = {0xA5, 0x5A, 0x02, 0x03, 0x02, 0x09, 0x10, 0x14, 0x88, 0x13, 0x00, 0x00, 0xC4, 0x09, 0x00, 0x00, 0x50, 0xFB, 0xFF, 0xFF, 0xEF, 0xFC, 0x2C, 0x01, 0xD8, 0xFF, 0x57, 0x0B, 0x6D, 0x8E};
+const std::vector<uint8_t> kGoldenNav = {0xA5, 0x5A, 0x02, 0x03, 0x03, 0x00, 0x20, 0x11, 0x50, 0x14, 0x00, 0x00, 0x04, 0x01, 0x08, 0x07, 0x00, 0x00, 0x0C, 0x00, 0x0D, 0xFA, 0x00, 0xE2, 0xFF, 0xC1, 0x27};
 // Walls with the opening's edge 0.35 m behind the vehicle (opening_ahead_mm = -350).
-const std::vector<uint8_t> kGoldenWalls = {0xA5, 0x5A, 0x02, 0x02, 0x02, 0x0A, 0x11, 0x0F, 0x88, 0x13, 0x00, 0x00,
-                                           0xC8, 0x05, 0x00, 0x00, 0xA2, 0x08, 0xA0, 0x0F, 0xA2, 0xFE, 0x0D, 0x81,
-                                           0xCC};
+const std::vector<uint8_t> kGoldenWalls = {0xA5, 0x5A, 0x02, 0x03, 0x02, 0x0A, 0x11, 0x0F, 0x88, 0x13, 0x00, 0x00, 0xC8, 0x05, 0x00, 0x00, 0xA2, 0x08, 0xA0, 0x0F, 0xA2, 0xFE, 0x0D, 0x32, 0xF9};
 Walls golden_walls() {
   Walls w;
   w.stamp_ms = 5000;
@@ -118,6 +115,24 @@ TEST(BoardLink, GoldenFramesDecode) {
   ASSERT_EQ(r.nav.size(), 1u);
   EXPECT_EQ(r.nav[0], golden_nav());
   EXPECT_TRUE(r.nav[0].slam_should_pause());
+}
+
+// The README's version 3 vectors, read field by field: which axes the pose measured, and the
+// nav board's dead-reckoned velocity.
+TEST(BoardLink, Version3FramesCarryMeasuredAxesAndNavVelocity) {
+  Recorder r;
+  Receiver rx(r);
+  rx.push(test::view(kGoldenPose));
+  rx.push(test::view(kGoldenNav));
+  ASSERT_EQ(r.poses.size(), 1u);
+  ASSERT_EQ(r.nav.size(), 1u);
+  EXPECT_EQ(r.poses[0].flags & kPoseXMeasured, 0);
+  EXPECT_NE(r.poses[0].flags & kPoseYMeasured, 0);
+  EXPECT_NE(r.nav[0].flags & kNavVelocityValid, 0);
+  EXPECT_NE(r.nav[0].flags & kNavDeadReckoning, 0);
+  EXPECT_EQ(r.nav[0].vx_mm_s, 250);
+  EXPECT_EQ(r.nav[0].vy_mm_s, -30);
+  EXPECT_EQ(kVersion, 3);
 }
 
 TEST(BoardLink, SlamPausesOnlyWhenTurningOrAsked) {
@@ -206,6 +221,18 @@ TEST(BoardLink, OutOfRangeFieldsAreBadPayloads) {
   NavState n = golden_nav();
   n.phase = static_cast<FlightPhase>(8);
   frames.push_back(encode(nav, n));
+  Pose unknown_flag = golden_pose();
+  unknown_flag.flags = 0x10;  // bits above 3 are not defined in version 3
+  frames.push_back(encode(slam, unknown_flag));
+  NavState fast = golden_nav();
+  fast.vx_mm_s = 5001;
+  frames.push_back(encode(nav, fast));
+  NavState fast_back = golden_nav();
+  fast_back.vy_mm_s = -5001;
+  frames.push_back(encode(nav, fast_back));
+  NavState nav_flag = golden_nav();
+  nav_flag.flags = 0x10;
+  frames.push_back(encode(nav, nav_flag));
   SlamCommand c{static_cast<SlamCommandCode>(0)};
   frames.push_back(encode(nav, c));
   Recorder r;

@@ -34,10 +34,10 @@ VECTORS = {
         frame(1, 1, 2, 0, 0x20, struct.pack("<IhhhhB", 2000, 16384, -32767, 3277, 0, 1)),
     ],
     "protocol/boardlink/README.md": [
-        # version 2 (Walls.opening_ahead_mm signed)
-        frame(2, 2, 2, 9, 0x10, struct.pack("<IiihhhBB", 5000, 2500, -1200, -785, 300, -40, 87, 0x03)),
-        frame(2, 2, 3, 0, 0x20, struct.pack("<IBBihB", 5200, 4, 1, 1800, 12, 0x01)),
-        frame(2, 2, 2, 10, 0x11, struct.pack("<IHHHHhB", 5000, 1480, 0, 2210, 4000, -350, 0x0D)),
+        # version 3 (Pose: measured-axis flags; NavState: the nav board's velocity)
+        frame(2, 3, 2, 9, 0x10, struct.pack("<IiihhhBB", 5000, 2500, -1200, -785, 300, -40, 87, 0x0B)),
+        frame(2, 3, 3, 0, 0x20, struct.pack("<IBBihBhh", 5200, 4, 1, 1800, 12, 0x0D, 250, -30)),
+        frame(2, 3, 2, 10, 0x11, struct.pack("<IHHHHhB", 5000, 1480, 0, 2210, 4000, -350, 0x0D)),
     ],
     "protocol/telemetry/README.md": [
         # version 2 (FaultCounters: 17 counters)

@@ -1,0 +1,98 @@
+// The horizontal velocity the cascade's inner loop acts on, per world axis.
+//
+// Dead reckoning from the attitude, corrected by the SLAM pose where the SLAM measures.
+// The AR100B model of the paper (section 3): the attitude control holds roll/pitch, the tilt
+// gives a horizontal force m·g·tan(angle) in the body frame (rotated into the world by the
+// laser yaw), air friction takes c·|v|·v off it. Body axes: x forward, y left, z up; pitch > 0
+// is nose down (accelerates +x), roll > 0 is the left side up (accelerates −y).
+//
+// Why not the differenced pose alone: (1) on an axis the SLAM does not measure (no wall across
+// it within the laser's reach) its position is its own prediction, whose difference says
+// nothing about the motion: in a long hall with a short-range laser the vehicle speeds up while
+// the differenced pose reads 0, and the velocity loop winds up into the far wall; (2) the
+// URG-04LX at 115200 bit/s gives a pose every ~400 ms, late by the scan's transfer: a velocity
+// loop closed on that difference alone shakes the vehicle across the corridor. The attitude
+// arrives at 20 Hz and says at once what the sticks did.
+//
+// The filter: each period the velocity is propagated by the model from the reported attitude.
+// On each new pose of a measured axis, the pose's velocity (its difference over the two scans'
+// stamps, not over control periods: the pose does not come every period) pulls it by a share
+// pose_velocity_gain of the gap, a complementary filter: the attitude gives what changed since
+// the last pose, the poses what it averages to. On an unmeasured axis the velocity is
+// propagated only; its error stays bounded because the truth and the estimate both relax
+// towards the speed the tilt sustains. Without the attitude (no vehicle state) the measured
+// axes fall back to the differenced pose alone, the unmeasured ones only decay by friction.
+// The first pose that measures an axis again starts its difference afresh.
+#pragma once
+#include <stdint.h>
+
+#include "target/control/derivative_filter.h"
+
+namespace icam::control {
+
+// Parameter table of the estimator.
+struct VelocityEstimatorParams {
+  float velocity_filter_s = 0.0f;  // s, range [0, 1]: low-pass of the differenced position;
+                                   //   0: any lag here costs more margin than the noise
+  float gravity_mps2 = 9.81f;      // m/s², range [9.7, 9.9]
+  // 1/m, range [0, 2]: air friction over mass, c/m (F_air = −c·|v|·v). The AR100B with the
+  // ICAM: c = 0.82 kg/m (a terminal speed of 2.5 m/s at full stick, 17.5° of tilt), m = 1.65
+  // kg; identify it on a vehicle from the speed a constant tilt settles at.
+  float drag_per_m = 0.495f;
+  float max_speed_mps = 3.0f;        // m/s, range [0.5, 5]: bound of the estimated speed
+  // range [0.05, 1]: share of the gap (pose velocity − propagated velocity) taken on each new
+  // pose. 0.25: in the hall (URG-04LX, a pose every ~400 ms) 0.4 and 0.6 left the vehicle in a
+  // ±0.2 m limit cycle when stopping before a turn (it never settled), 0.25 did not; exp1 and
+  // exp2 (UTM-30LX) fly the same with 0.25 or 0.4.
+  float pose_velocity_gain = 0.25f;
+};
+
+// One period's input: the SLAM position and which axes it measured, the laser yaw, and the
+// attitude the vehicle reports.
+struct VelocityInput {
+  float x_m = 0.0f;
+  float y_m = 0.0f;
+  float yaw_rad = 0.0f;
+  bool x_measured = true;
+  bool y_measured = true;
+  float roll_rad = 0.0f;
+  float pitch_rad = 0.0f;
+  bool attitude_valid = false;
+  // The position's stamp (ms, the SLAM board's scan clock, wraps); stamped false: every
+  // update is a new position dt_s after the last.
+  uint32_t stamp_ms = 0;
+  bool stamped = false;
+};
+
+class VelocityEstimator {
+ public:
+  explicit VelocityEstimator(const VelocityEstimatorParams& params = {});
+
+  void update(const VelocityInput& in, float dt_s);
+  void reset();
+
+  float vx_mps() const { return x_.v_mps; }
+  float vy_mps() const { return y_.v_mps; }
+  // The axis' velocity is dead reckoning this period (its position is not measured).
+  bool x_dead_reckoning() const { return !x_.measured; }
+  bool y_dead_reckoning() const { return !y_.measured; }
+
+ private:
+  struct Axis {
+    DerivativeFilter diff;
+    float v_mps = 0.0f;
+    bool measured = true;
+    bool last_pose_measured = false;  // the previous pose measured this axis (its difference counts)
+    explicit Axis(float filter_s) : diff(filter_s) {}
+  };
+  void propagate(Axis& a, float accel_mps2, float dt_s);
+  void correct(Axis& a, float position_m, bool measured, bool attitude, bool new_position, float position_dt_s);
+
+  VelocityEstimatorParams params_;
+  Axis x_;
+  Axis y_;
+  uint32_t last_stamp_ms_ = 0;
+  bool have_stamp_ = false;
+};
+
+}  // namespace icam::control
