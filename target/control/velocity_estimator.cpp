@@ -56,8 +56,10 @@ void VelocityEstimator::update(const VelocityInput& in, float dt_s) {
   const float speed = sqrtf(x_.v_mps * x_.v_mps + y_.v_mps * y_.v_mps);
   ax -= params_.drag_per_m * speed * x_.v_mps;
   ay -= params_.drag_per_m * speed * y_.v_mps;
-  propagate(x_, ax, dt_s);
-  propagate(y_, ay, dt_s);
+  // Without the attitude a measured axis holds its differenced pose between poses (friction
+  // alone is no model of a vehicle that is being flown); an unmeasured one decays by it.
+  if (in.attitude_valid || !in.x_measured) propagate(x_, ax, dt_s);
+  if (in.attitude_valid || !in.y_measured) propagate(y_, ay, dt_s);
 
   bool new_position = true;
   float position_dt_s = dt_s;

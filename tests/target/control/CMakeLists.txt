@@ -8,5 +8,6 @@ icam_test(target_control_tests
     saturation_and_dead_zone_test.cpp
     handover_test.cpp
     param_check_test.cpp
+    velocity_estimator_test.cpp
   LIBS icam_target_control
   LABELS target)

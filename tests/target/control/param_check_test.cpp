@@ -35,6 +35,22 @@ TEST(ControlParamCheck, BadValuesAreNamed) {
   EXPECT_EQ(std::string(issue.field), "horizontal.max_speed_mps");
 
   p = FlightControllerParams{};
+  p.horizontal.velocity_estimate.drag_per_m = 3.0f;
+  issue = check(p);
+  EXPECT_EQ(issue.error, ParamError::kOutOfRange);
+  EXPECT_EQ(std::string(issue.field), "horizontal.velocity_estimate.drag_per_m");
+
+  p = FlightControllerParams{};
+  p.horizontal.velocity_estimate.pose_velocity_gain = 0.0f;
+  EXPECT_EQ(std::string(check(p).field), "horizontal.velocity_estimate.pose_velocity_gain");
+
+  p = FlightControllerParams{};
+  p.horizontal.dead_reckoning_max_stick = NAN;
+  issue = check(p);
+  EXPECT_EQ(issue.error, ParamError::kNotFinite);
+  EXPECT_EQ(std::string(issue.field), "horizontal.dead_reckoning_max_stick");
+
+  p = FlightControllerParams{};
   p.yaw.out_min = 0.0f;
   p.yaw.out_max = 0.0f;
   EXPECT_EQ(check(p).error, ParamError::kInconsistent);

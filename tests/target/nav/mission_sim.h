@@ -34,6 +34,7 @@ class MissionSim {
     model_.state().x_m = x0;
     model_.state().y_m = y0;
     model_.state().yaw_rad = yaw0;
+    slam_x_m_ = static_cast<float>(x0);
     applied_ = autopilot_.controller().hover_sticks();
   }
 
@@ -46,6 +47,12 @@ class MissionSim {
   // The SLAM board pauses while the vehicle turns on the spot; when this is set its pose
   // (x, y) stays frozen at the last value from before the turn, as a paused SLAM would leave it.
   bool freeze_pose_while_turning = false;
+
+  // The SLAM does not measure x (no wall across x within the laser's reach: a long hall with a
+  // short-range laser): its x is its prediction, which moves by the nav board's velocity (the
+  // motion prior the SLAM board takes from NavState while the nav board dead-reckons). The
+  // nav board is told so (x_measured false) and gets the vehicle's attitude.
+  bool unmeasured_x = false;
 
   // The pilot's sticks for the periods where it returns a value (manual), else autonomous.
   std::function<std::optional<control::Sticks>(double)> pilot;
@@ -69,6 +76,10 @@ class MissionSim {
       frozen_ = m;
     }
     const auto& s = model_.state();
+    if (unmeasured_x) {
+      slam_x_m_ += autopilot_.controller().horizontal().vx_mps() * kDt;
+      m.x_m = slam_x_m_;
+    }
     const auto pts = scan(world_, s.x_m, s.y_m, s.yaw_rad, scan_model, &scan_rng);
     const float rotate = control::angle_diff(m.yaw_rad, follower().axis_yaw_rad());
     nav::NavInput in;
@@ -78,6 +89,10 @@ class MissionSim {
     in.z_m = m.z_m;
     in.walls = sensor_.sense(pts.data(), pts.size(), rotate);
     in.walls_fresh = true;
+    in.x_measured = !unmeasured_x;
+    in.attitude_valid = true;
+    in.pitch_rad = static_cast<float>(s.pitch_cmd);
+    in.roll_rad = static_cast<float>(-s.roll_cmd);  // the vehicle's convention: roll > 0 goes −y
     std::optional<control::Sticks> p = pilot ? pilot(t_s_) : std::nullopt;
     in.manual = p.has_value();
     const nav::AutopilotOutput ap = autopilot_.step(in, kDt, p ? &*p : nullptr);
@@ -108,6 +123,7 @@ class MissionSim {
   control::Sticks applied_;
   bool turning_ = false;
   control::Measurement frozen_{};
+  float slam_x_m_ = 0.0f;  // unmeasured_x: the SLAM's predicted x
   std::vector<PeriodRecord> records_;
   double t_s_ = 0.0;
 };

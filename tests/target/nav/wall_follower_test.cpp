@@ -102,6 +102,33 @@ TEST(WallFollowing, TakesOffKeepsTheDistanceAndTurnsRightAtTheEndWall) {
   }
 }
 
+// The hall (fixtures/scenarios/hall.yaml): no wall across the flight direction within reach,
+// so the SLAM never measures x; the nav board dead-reckons it from the attitude. Before, the
+// velocity loop took the standing x for a measurement and wound up (1.08 m/s into the end
+// wall at 17.6 s); now it cruises at the set speed and stops at the end wall as usual.
+TEST(WallFollowing, CruisesAndStopsAtTheEndWallWhenXIsNeverMeasured) {
+  MissionSim sim(dead_end(), 0, 0, 0);
+  sim.unmeasured_x = true;
+  sim.run(120);
+  const auto& r = sim.records();
+  const auto seq = phase_sequence(r);
+  ASSERT_GE(seq.size(), 3u) << names(seq);
+  EXPECT_EQ(seq[2], MissionPhase::kTurnRightOnSpot) << names(seq);
+  double max_speed = 0.0, min_cruise = 1e9;
+  bool first_leg = true;  // until the first turn (then a U-turn flies back along −x)
+  for (const auto& p : r) {
+    if (p.out.phase == MissionPhase::kTurnRightOnSpot) first_leg = false;
+    const double clearance = std::min({p.truth.y_m + 2.5, 1.5 - p.truth.y_m, 20 - p.truth.x_m, p.truth.x_m + 5});
+    ASSERT_GT(clearance, 0.8) << "t " << p.t_s;
+    max_speed = std::max(max_speed, std::hypot(p.truth.vx_mps, p.truth.vy_mps));
+    if (first_leg && p.out.phase == MissionPhase::kFollow && p.truth.x_m > 3.0 && p.truth.x_m < 15.0)
+      min_cruise = std::min(min_cruise, p.truth.vx_mps);
+  }
+  std::printf("[figures] x never measured: cruise >= %.2f m/s, top speed %.2f m/s\n", min_cruise, max_speed);
+  EXPECT_LT(max_speed, 0.45);
+  EXPECT_GT(min_cruise, 0.2);
+}
+
 TEST(WallFollowing, ReportsTurningWhileItTurnsOnTheSpot) {
   MissionSim sim(dead_end(), 0, 0, 0);
   sim.run(100);
