@@ -33,5 +33,8 @@ endforeach()
 icam_mission(room_pilot_faults room_pilot_faults)
 # office and hall are flown by hand for now (`benchrig run fixtures/scenarios/office.yaml`):
 # office completes but fails its map criteria (its doorways: the estimate drifts along the
-# corridor of doors), hall (URG-04LX, 4 m) hits a wall; see the missions issue's notes. They
-# join this list when they pass, rather than sit here failing every CI run.
+# corridor of doors). hall (URG-04LX, 5.6 m) no longer hits a wall (the nav board dead-reckons
+# the axis the scan does not measure) and completes, but fails its map and heading criteria:
+# in the on-the-spot turn at the 25° wall no orthogonal wall is in view, and the heading
+# estimator takes the 25° wall for an axis (24.8° off for 45 s; target/heading). They join
+# this list when they pass, rather than sit here failing every CI run.
