@@ -41,10 +41,11 @@ struct VelocityEstimatorParams {
   float drag_per_m = 0.495f;
   float max_speed_mps = 3.0f;        // m/s, range [0.5, 5]: bound of the estimated speed
   // range [0.05, 1]: share of the gap (pose velocity − propagated velocity) taken on each new
-  // pose. 0.25: in the hall (URG-04LX, a pose every ~400 ms) 0.4 and 0.6 left the vehicle in a
-  // ±0.2 m limit cycle when stopping before a turn (it never settled), 0.25 did not; exp1 and
-  // exp2 (UTM-30LX) fly the same with 0.25 or 0.4.
-  float pose_velocity_gain = 0.25f;
+  // pose. The attitude does not see external forces (a gust, air flow near a wall): only the
+  // poses do, through this gain. 0.25 let faults_room_gust's 1.5 m/s gust push the vehicle
+  // into the wall; 0.4 and 0.6 hold it; 1 (the difference alone) shook the vehicle across
+  // the hall with the URG-04LX's pose every ~400 ms.
+  float pose_velocity_gain = 0.4f;
 };
 
 // One period's input: the SLAM position and which axes it measured, the laser yaw, and the

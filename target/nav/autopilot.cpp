@@ -10,10 +10,19 @@ void Autopilot::start(const NavInput& in) {
   controller_.reset();
   vehicle_sticks_ = controller_.hover_sticks();
   resume_bumpless_ = false;
+  started_ = true;
 }
 
-AutopilotOutput Autopilot::step(const NavInput& in, float dt_s, const control::Sticks* pilot_sticks) {
+AutopilotOutput Autopilot::step(const NavInput& in_raw, float dt_s, const control::Sticks* pilot_sticks) {
   AutopilotOutput out;
+  // The follower's stop test on the controllers' velocity (last period's estimate): smooth
+  // where the differenced pose is not.
+  NavInput in = in_raw;
+  if (started_) {
+    in.vx_mps = controller_.horizontal().vx_mps();
+    in.vy_mps = controller_.horizontal().vy_mps();
+    in.velocity_valid = true;
+  }
   out.nav = follower_.step(in, dt_s);
   control::Measurement m{in.x_m, in.y_m, in.z_m, in.yaw_rad};
   m.x_measured = in.x_measured;

@@ -42,6 +42,7 @@ class Autopilot {
   control::FlightController controller_;
   control::Sticks vehicle_sticks_;  // what the vehicle flies with now (ours or the pilot's)
   bool resume_bumpless_ = false;    // the sticks were not the controllers' last period
+  bool started_ = false;            // start() ran: the controllers' velocity is current
 };
 
 }  // namespace icam::nav

@@ -134,8 +134,10 @@ bool WallFollower::settled_yaw(const NavInput& in) {
   return settle_count_ >= params_.settle_periods;
 }
 
-bool WallFollower::settled_stop() {
-  const float speed = sqrtf(vx_.rate() * vx_.rate() + vy_.rate() * vy_.rate());
+bool WallFollower::settled_stop(const NavInput& in) {
+  const float vx = in.velocity_valid ? in.vx_mps : vx_.rate();
+  const float vy = in.velocity_valid ? in.vy_mps : vy_.rate();
+  const float speed = sqrtf(vx * vx + vy * vy);
   settle_count_ = speed < params_.settle_speed_mps ? static_cast<uint16_t>(settle_count_ + 1) : 0;
   return settle_count_ >= params_.settle_periods;
 }
@@ -190,7 +192,7 @@ void WallFollower::step_follow(const NavInput& in, NavOutput* out) {
 }
 
 void WallFollower::step_turn(const NavInput& in, NavOutput* out) {
-  if (stage_ == Stage::kStopping && settled_stop()) {
+  if (stage_ == Stage::kStopping && settled_stop(in)) {
     stage_ = Stage::kRotating;
     settle_count_ = 0;
     const int8_t turn = phase_ == MissionPhase::kTurnRightOnSpot ? kRightTurn : kLeftTurn;

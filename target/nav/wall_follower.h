@@ -68,6 +68,13 @@ struct NavInput {
   bool attitude_valid = false;
   uint32_t pose_stamp_ms = 0;  // the SLAM pose's scan stamp (ms, wraps)
   bool pose_stamped = false;
+  // The controllers' velocity estimate (the autopilot fills it in): the follower's stop test
+  // uses it when valid. Its own difference of the pose reads 2v, 0, 2v, 0 when the pose comes
+  // every other period (the URG-04LX), and the SLAM's centimetres of noise over 0.2 s: a
+  // vehicle at rest never looked settled.
+  float vx_mps = 0.0f;
+  float vy_mps = 0.0f;
+  bool velocity_valid = false;
 };
 
 struct NavOutput {
@@ -114,7 +121,7 @@ class WallFollower {
   void snap_axis_to(float yaw_rad);
   void update_line(const NavInput& in);
   bool settled_yaw(const NavInput& in);
-  bool settled_stop();
+  bool settled_stop(const NavInput& in);
 
   NavOutput step_valid(const NavInput& in, float dt_s);
   control::Setpoint follow_setpoint(const NavInput& in) const;

@@ -189,6 +189,36 @@ TEST(WallFollowerLogic, RightTurnWaitsForStopThenForTheYawToSettle) {
   EXPECT_NEAR(out.setpoint.vy_mps, -0.3f, 1e-6f);
 }
 
+// The stop test takes the controllers' velocity when the input carries it (the autopilot
+// gives it): the differenced pose reads 2v, 0, 2v, 0 when the pose comes every other period
+// (the URG-04LX), and nothing at all on an axis the SLAM does not measure. Here the two
+// disagree on purpose: the given velocity decides.
+TEST(WallFollowerLogic, StopSettlesOnTheGivenVelocityNotOnThePoseDifference) {
+  for (const bool moving : {false, true}) {
+    auto f = following(at(5.0f, 0, 0));
+    NavInput in = at(5.0f, 0, 0);
+    in.walls.front_valid = true;
+    in.walls.front_m = 1.7f;
+    NavOutput out = f.step(in, kDt);
+    ASSERT_EQ(out.phase, MissionPhase::kTurnRightOnSpot);
+    int periods = 0;
+    while (out.setpoint.yaw_rad == 0.0f && periods < 40) {
+      // moving: the pose stands (a dead-reckoned axis whose SLAM x lags), the vehicle does
+      // not; at rest: the pose jitters by 3 cm a period (0.15 m/s differenced).
+      NavInput still = at(moving ? 5.6f : 5.6f + ((periods % 2 == 0) ? 0.03f : 0.0f), 0, 0);
+      still.velocity_valid = true;
+      still.vx_mps = moving ? 0.2f : 0.01f;
+      out = f.step(still, kDt);
+      ++periods;
+    }
+    if (moving) {
+      EXPECT_EQ(periods, 40) << "still moving by the given velocity: no rotation";
+    } else {
+      EXPECT_LT(periods, 10) << "settle_periods on the given velocity";
+    }
+  }
+}
+
 TEST(WallFollowerLogic, NoWallReportsForTooLongHolds) {
   auto f = following(at(0, 0, 0));
   NavInput stale = at(1.0f, 0, 0);
