@@ -14,6 +14,7 @@ using icam::slam::wrap_symmetric;
 
 namespace {
 constexpr float kMetresPerMillimetre = 0.001f;
+constexpr float kSecondsPerMillisecond = 0.001f;
 }
 
 HeadingEstimator::HeadingEstimator(HeadingScratch scratch, const HeadingParams& params)
@@ -27,12 +28,42 @@ HeadingEstimator::HeadingEstimator(HeadingScratch scratch, const HeadingParams& 
 void HeadingEstimator::reset(float initial_yaw_rad) {
   yaw_rad_ = initial_yaw_rad;
   histogram_.clear();
+  have_measured_stamp_ = false;
+  far_scans_ = 0;
 }
 
-HeadingResult HeadingEstimator::update(const icam::slam::Scan& scan, float predicted_yaw_rad) {
+bool HeadingEstimator::far_peak_allowed(const HistogramPeak& peak, float previous_folded_rad,
+                                        float reach_rad, HeadingResult& result) {
+  const float offset_rad = wrap_symmetric(peak.angle_rad - previous_folded_rad, kHalfPi);
+  if (fabsf(offset_rad) <= params_.track_window_rad) {
+    far_scans_ = 0;  // the wider search found a peak near the prediction after all
+    return true;
+  }
+  // The refinement re-centres on the weighted mean and can walk out of the window it was
+  // searched in (from a flank at the window's edge onto a slanted wall's peak beyond it).
+  if (fabsf(offset_rad) > reach_rad) {
+    far_scans_ = 0;
+    return false;
+  }
+  // A world-fixed wall keeps its offset from a prediction that follows the turn.
+  const bool agrees = far_scans_ > 0 && fabsf(offset_rad - far_offset_rad_) <= params_.far_peak_agreement_rad;
+  far_scans_ = agrees ? static_cast<uint8_t>(far_scans_ < UINT8_MAX ? far_scans_ + 1 : far_scans_) : 1;
+  far_offset_rad_ = offset_rad;
+  if (far_scans_ >= params_.far_peak_confirm_scans) return true;
+  result.far_peak_held = true;
+  result.far_peak_scans = far_scans_;
+  return false;
+}
+
+HeadingResult HeadingEstimator::update(const icam::slam::Scan& scan, float predicted_yaw_rad,
+                                       PredictionSource source) {
   if (isfinite(predicted_yaw_rad)) yaw_rad_ = predicted_yaw_rad;
   HeadingResult result;
   result.yaw_rad = yaw_rad_;
+  if (!have_measured_stamp_) {
+    measured_stamp_ms_ = scan.stamp_ms;
+    have_measured_stamp_ = true;
+  }
 
   // Body-frame points of the valid values, in beam order.
   points_.clear();
@@ -74,15 +105,30 @@ HeadingResult HeadingEstimator::update(const icam::slam::Scan& scan, float predi
   HistogramPeak peak = histogram_.find_peak(previous_folded, params_.track_window_rad,
                                             params_.smooth_half_width_rad,
                                             params_.refine_half_width_rad, params_.refine_iterations);
-  if (!acceptable(peak) && params_.max_yaw_change_rad > params_.track_window_rad) {
-    peak = histogram_.find_peak(previous_folded, params_.max_yaw_change_rad,
-                                params_.smooth_half_width_rad, params_.refine_half_width_rad,
-                                params_.refine_iterations);
+  const bool motion = source == PredictionSource::kVehicleMotion;
+  float wide_rad = params_.max_yaw_change_rad;
+  if (motion) {
+    // As far as the prediction can have drifted since the last measurement.
+    const float since_s = static_cast<float>(scan.stamp_ms - measured_stamp_ms_) * kSecondsPerMillisecond;
+    const float drift_rad = params_.track_window_rad + params_.motion_drift_rate_rps * since_s;
+    if (drift_rad < wide_rad) wide_rad = drift_rad;
   }
+  // With a motion prediction "near" is where the refined peak ends, not where it was found.
+  const bool near = acceptable(peak) &&
+                    (!motion || fabsf(wrap_symmetric(peak.angle_rad - previous_folded, kHalfPi)) <=
+                                    params_.track_window_rad);
+  if (near) {
+    far_scans_ = 0;
+  } else if (wide_rad > params_.track_window_rad) {
+    peak = histogram_.find_peak(previous_folded, wide_rad, params_.smooth_half_width_rad,
+                                params_.refine_half_width_rad, params_.refine_iterations);
+  }
+  if (!peak.found || !acceptable(peak)) far_scans_ = 0;  // no far candidate on this scan
   if (!peak.found) return result;
   result.support = peak.support;
   result.quality = total > 0.0f ? peak.support / total : 0.0f;
   if (!acceptable(peak)) return result;
+  if (motion && !near && !far_peak_allowed(peak, previous_folded, wide_rad, result)) return result;
 
   // Below the bin width: least-squares lines over the walls agreeing with the peak.
   float folded = peak.angle_rad;
@@ -95,6 +141,7 @@ HeadingResult HeadingEstimator::update(const icam::slam::Scan& scan, float predi
   yaw_rad_ += wrap_symmetric(folded - previous_folded, kHalfPi);
   result.valid = true;
   result.yaw_rad = yaw_rad_;
+  measured_stamp_ms_ = scan.stamp_ms;
   return result;
 }
 

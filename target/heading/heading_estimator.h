@@ -31,6 +31,12 @@ struct HeadingResult {
   uint16_t directions = 0;       // points whose local surface direction was counted
   uint16_t wall_runs = 0;        // runs of points fitted for the final refinement
   bool scan_truncated = false;   // the scan had more values than the scratch's capacity
+  // A peak beyond track_window_rad of a vehicle-motion prediction, within the drift bound,
+  // was acceptable but not taken (not yet seen on far_peak_confirm_scans scans): the
+  // prediction is kept and valid is false.
+  bool far_peak_held = false;
+  // Consecutive scans the held far peak has agreed with itself (0 when none is held).
+  uint8_t far_peak_scans = 0;
 };
 
 // The caller's buffers for one scan, used only inside update() (free for other use between
@@ -64,8 +70,11 @@ class HeadingEstimator {
   // Continuity from a prediction (the previous heading plus a gyro's or the quadrotor's
   // own yaw change): the solution nearest predicted_yaw_rad is taken, so turns faster than
   // max_yaw_change_rad per scan are followed. Without a valid measurement the prediction
-  // is kept.
-  HeadingResult update(const icam::slam::Scan& scan, float predicted_yaw_rad);
+  // is kept. source says what the prediction is worth: kVehicleMotion (the vehicle's own
+  // measured yaw change) trusts it and holds a peak beyond track_window_rad to the drift
+  // bound and the confirmation (HeadingParams, "a prediction from the vehicle's own motion").
+  HeadingResult update(const icam::slam::Scan& scan, float predicted_yaw_rad,
+                       PredictionSource source = PredictionSource::kContinuity);
 
   float yaw_rad() const { return yaw_rad_; }
   const HeadingParams& params() const { return params_; }
@@ -73,8 +82,20 @@ class HeadingEstimator {
   const FoldedHistogram& histogram() const { return histogram_; }
 
  private:
+  // Whether a peak found with a vehicle-motion prediction may be taken now: within the track
+  // window, or within reach_rad (the drift bound) and confirmed (updates the far candidate).
+  bool far_peak_allowed(const HistogramPeak& peak, float previous_folded_rad, float reach_rad,
+                        HeadingResult& result);
+
   HeadingParams params_;
   float yaw_rad_ = 0.0f;
+  // Stamp of the last measurement (or of the first scan after reset(): the initial heading
+  // is known) [ms], for the drift bound of a vehicle-motion prediction.
+  uint32_t measured_stamp_ms_ = 0;
+  bool have_measured_stamp_ = false;
+  // The far candidate: its offset from the prediction [rad] and the scans it has agreed.
+  float far_offset_rad_ = 0.0f;
+  uint8_t far_scans_ = 0;
   FoldedHistogram histogram_;
   icam::slam::ScanPoints points_;  // over the caller's buffer
   // Local surface direction of each point (wall_runs.h), kept for the refinement; the

@@ -72,6 +72,37 @@ struct HeadingParams {
   // On real logs (ACES, MIT CSAIL) weak peaks below 0.3 are mostly clutter or slanted
   // walls, and accepting them costs far more than keeping the prediction.
   float min_quality = 0.30f;
+
+  // --- a prediction from the vehicle's own motion (update(scan, yaw, kVehicleMotion)) ---
+  // The wide search above exists for a prediction that is only the previous heading: a
+  // fast turn moves the walls' peak far between scans. A prediction propagated by the
+  // vehicle's own yaw (IMU) is off by no more than that sensor drifts since the last
+  // measurement, so a peak beyond track_window_rad of it is a slanted wall, not the axes:
+  // at the hall's 25 deg wall, alone in view during a turn on the spot, the wide search took
+  // that wall for an axis and reported -90 deg for 45 s while the vehicle was at -65 deg.
+  // With such a prediction the search reaches only track_window_rad + this rate x the time
+  // since the last measurement (at most max_yaw_change_rad) [rad/s], 0 .. 1 deg/s
+  // (0: never beyond track_window_rad). 0.2 deg/s: a slanted wall 25 deg off needs 75 s
+  // without a measurement before it may be tried, a compass wandering 10 deg in that time is
+  // still found (its axes are within track_window_rad of the prediction).
+  float motion_drift_rate_rps = icam::slam::deg_to_rad(0.2f);
+  // ... and a peak beyond track_window_rad is taken only after it has been the candidate on
+  // this many consecutive scans, each within far_peak_agreement_rad of the previous one
+  // (relative to the prediction: a world-fixed wall stays put while the vehicle turns),
+  // 1 .. 50: one scan's chance alignment of clutter does not swing the heading by 20 deg.
+  uint8_t far_peak_confirm_scans = 5;
+  // Agreement between consecutive far candidates [rad], 0.5 .. 5 deg.
+  float far_peak_agreement_rad = icam::slam::deg_to_rad(2.0f);
+};
+
+// Where the caller's prediction comes from (HeadingEstimator::update).
+enum class PredictionSource : uint8_t {
+  // The previous heading (or a rate guess): may be far off after a fast turn, so a peak up
+  // to max_yaw_change_rad away is taken at once.
+  kContinuity,
+  // The previous heading plus the vehicle's own measured yaw change (IMU, odometry): good to
+  // its drift, so a far peak is held to motion_drift_rate_rps and far_peak_confirm_scans.
+  kVehicleMotion,
 };
 
 }  // namespace icam::heading

@@ -13,7 +13,7 @@ target_include_directories(icam_test_carmen_log PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(icam_test_carmen_log PUBLIC ZLIB::ZLIB)
 
 icam_test(target_heading_tests
-  SOURCES heading_test.cpp heading_real_log_test.cpp
+  SOURCES heading_test.cpp heading_real_log_test.cpp heading_prediction_test.cpp
   LIBS icam_target_heading icam_test_sim_world icam_test_carmen_log
   LABELS target)
 
