@@ -30,6 +30,71 @@ void HeadingEstimator::reset(float initial_yaw_rad) {
   histogram_.clear();
   have_measured_stamp_ = false;
   far_scans_ = 0;
+  slanted_count_ = 0;  // learned against the old frame's axes
+}
+
+void HeadingEstimator::learn_slanted(float axes_folded_rad, float total_weight) {
+  // The strongest peak at least min_offset_rad from the axes on either side: search around
+  // the point opposite them in the folded circle. Nearer, the peak's two readings (as the
+  // wall and as an axis) would both fall in the prediction's windows.
+  const float min_offset_rad = params_.track_window_rad + params_.slanted_track_window_rad;
+  const float reach_rad = 0.5f * kHalfPi - min_offset_rad;
+  const HistogramPeak second =
+      histogram_.find_peak(wrap_positive(axes_folded_rad + 0.5f * kHalfPi, kHalfPi), reach_rad,
+                           params_.smooth_half_width_rad, params_.refine_half_width_rad,
+                           params_.refine_iterations);
+  if (!second.found || second.support < params_.min_support ||
+      second.support < params_.slanted_min_quality * total_weight) {
+    return;
+  }
+  const uint16_t n = static_cast<uint16_t>(points_.size());
+  const RunRefinement runs = refine_over_runs(points_.data(), directions_, n, second.angle_rad, params_);
+  const float angle_rad = runs.valid ? runs.yaw_folded_rad : second.angle_rad;
+  const float offset_rad = wrap_positive(angle_rad - axes_folded_rad, kHalfPi);
+  // The refinement may have walked back towards the axes.
+  if (offset_rad < min_offset_rad || offset_rad > kHalfPi - min_offset_rad) return;
+  for (uint8_t i = 0; i < slanted_count_; ++i) {
+    SlantedDirection& d = slanted_[i];
+    if (fabsf(offset_rad - d.offset_rad) > params_.slanted_agreement_rad) continue;
+    // Offsets stay clear of 0 and 90 deg, so the plain weighted mean does not wrap.
+    d.offset_rad = (d.offset_rad * d.weight + offset_rad * second.support) / (d.weight + second.support);
+    d.weight += second.support;
+    if (d.sightings < UINT16_MAX) ++d.sightings;
+    return;
+  }
+  uint8_t slot = slanted_count_;
+  if (slanted_count_ < kMaxSlantedDirections) {
+    ++slanted_count_;
+  } else {
+    slot = 0;  // full: the least seen gives way
+    for (uint8_t i = 1; i < slanted_count_; ++i) {
+      if (slanted_[i].sightings < slanted_[slot].sightings) slot = i;
+    }
+  }
+  slanted_[slot] = SlantedDirection{offset_rad, second.support, 1};
+}
+
+bool HeadingEstimator::measure_from_slanted(float previous_folded_rad, float total_weight,
+                                            float& axes_folded_rad, HistogramPeak& used) {
+  bool found = false;
+  for (uint8_t i = 0; i < slanted_count_; ++i) {
+    const SlantedDirection& d = slanted_[i];
+    if (d.sightings < params_.slanted_min_sightings) continue;
+    const float expected_rad = wrap_positive(previous_folded_rad + d.offset_rad, kHalfPi);
+    const HistogramPeak p = histogram_.find_peak(expected_rad, params_.slanted_track_window_rad,
+                                                 params_.smooth_half_width_rad,
+                                                 params_.refine_half_width_rad, params_.refine_iterations);
+    if (!p.found || p.support < params_.min_support || p.support < params_.min_quality * total_weight) continue;
+    if (fabsf(wrap_symmetric(p.angle_rad - expected_rad, kHalfPi)) > params_.slanted_track_window_rad) continue;
+    if (found && p.support <= used.support) continue;
+    const uint16_t n = static_cast<uint16_t>(points_.size());
+    const RunRefinement runs = refine_over_runs(points_.data(), directions_, n, p.angle_rad, params_);
+    const float angle_rad = runs.valid ? runs.yaw_folded_rad : p.angle_rad;
+    axes_folded_rad = wrap_positive(angle_rad - d.offset_rad, kHalfPi);
+    used = p;
+    found = true;
+  }
+  return found;
 }
 
 bool HeadingEstimator::far_peak_allowed(const HistogramPeak& peak, float previous_folded_rad,
@@ -117,9 +182,25 @@ HeadingResult HeadingEstimator::update(const icam::slam::Scan& scan, float predi
   const bool near = acceptable(peak) &&
                     (!motion || fabsf(wrap_symmetric(peak.angle_rad - previous_folded, kHalfPi)) <=
                                     params_.track_window_rad);
-  if (near) {
-    far_scans_ = 0;
-  } else if (wide_rad > params_.track_window_rad) {
+  if (near) far_scans_ = 0;
+  if (!near && params_.learn_slanted_walls && slanted_count_ > 0) {
+    // No axis near the prediction: a slanted wall already measured against the axes, where
+    // the prediction puts it, is a better measurement than a far peak or none.
+    float axes_folded_rad = 0.0f;
+    HistogramPeak used;
+    if (measure_from_slanted(previous_folded, total, axes_folded_rad, used)) {
+      far_scans_ = 0;
+      result.support = used.support;
+      result.quality = total > 0.0f ? used.support / total : 0.0f;
+      result.from_slanted_wall = true;
+      yaw_rad_ += wrap_symmetric(axes_folded_rad - previous_folded, kHalfPi);
+      result.valid = true;
+      result.yaw_rad = yaw_rad_;
+      measured_stamp_ms_ = scan.stamp_ms;
+      return result;
+    }
+  }
+  if (!near && wide_rad > params_.track_window_rad) {
     peak = histogram_.find_peak(previous_folded, wide_rad, params_.smooth_half_width_rad,
                                 params_.refine_half_width_rad, params_.refine_iterations);
   }
@@ -136,6 +217,8 @@ HeadingResult HeadingEstimator::update(const icam::slam::Scan& scan, float predi
       refine_over_runs(points_.data(), directions_, n, peak.angle_rad, params_);
   if (runs.valid) folded = runs.yaw_folded_rad;
   result.wall_runs = runs.runs;
+
+  if (params_.learn_slanted_walls) learn_slanted(folded, total);
 
   // The solution nearest the previous heading among yaw = folded + k * 90 deg.
   yaw_rad_ += wrap_symmetric(folded - previous_folded, kHalfPi);

@@ -37,6 +37,15 @@ struct HeadingResult {
   bool far_peak_held = false;
   // Consecutive scans the held far peak has agreed with itself (0 when none is held).
   uint8_t far_peak_scans = 0;
+  // The heading was measured from a learned slanted wall (no axis near the prediction).
+  bool from_slanted_wall = false;
+};
+
+// A slanted wall's direction in the folded histogram, relative to the axes' peak.
+struct SlantedDirection {
+  float offset_rad = 0.0f;  // in (0, pi/2): the wall's peak minus the axes' peak, folded
+  float weight = 0.0f;      // support summed over the sightings (the mean's weight)
+  uint16_t sightings = 0;
 };
 
 // The caller's buffers for one scan, used only inside update() (free for other use between
@@ -80,6 +89,9 @@ class HeadingEstimator {
   const HeadingParams& params() const { return params_; }
   // The histogram of the last update (for tests and telemetry).
   const FoldedHistogram& histogram() const { return histogram_; }
+  // The slanted walls' directions learned so far (HeadingParams::learn_slanted_walls).
+  const SlantedDirection* slanted_directions() const { return slanted_; }
+  uint8_t slanted_direction_count() const { return slanted_count_; }
 
  private:
   // Whether a peak found with a vehicle-motion prediction may be taken now: within the track
@@ -87,8 +99,16 @@ class HeadingEstimator {
   bool far_peak_allowed(const HistogramPeak& peak, float previous_folded_rad, float reach_rad,
                         HeadingResult& result);
 
+  // Learns a second, slanted peak beside the axes measured at axes_folded_rad.
+  void learn_slanted(float axes_folded_rad, float total_weight);
+  // The axes' folded angle from a learned slanted wall's peak near the prediction, or false.
+  bool measure_from_slanted(float previous_folded_rad, float total_weight, float& axes_folded_rad,
+                            HistogramPeak& used);
+
   HeadingParams params_;
   float yaw_rad_ = 0.0f;
+  SlantedDirection slanted_[kMaxSlantedDirections] = {};
+  uint8_t slanted_count_ = 0;
   // Stamp of the last measurement (or of the first scan after reset(): the initial heading
   // is known) [ms], for the drift bound of a vehicle-motion prediction.
   uint32_t measured_stamp_ms_ = 0;

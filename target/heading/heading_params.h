@@ -9,6 +9,9 @@ namespace icam::heading {
 
 // Largest number of histogram bins over the 90 degrees of the folded histogram (0.25 deg bins).
 constexpr uint16_t kMaxHistogramBins = 360;
+// Slanted wall directions remembered (learned_directions in HeadingEstimator); when full, the
+// one seen on the fewest scans gives way.
+constexpr uint8_t kMaxSlantedDirections = 4;
 
 struct HeadingParams {
   // --- local surface direction (one per scan point) ---
@@ -93,6 +96,29 @@ struct HeadingParams {
   uint8_t far_peak_confirm_scans = 5;
   // Agreement between consecutive far candidates [rad], 0.5 .. 5 deg.
   float far_peak_agreement_rad = icam::slam::deg_to_rad(2.0f);
+
+  // --- slanted walls as a reference (learned while the axes are measured) ---
+  // A wall off the axes is no axis, but it is fixed in the world: seen beside measured axes,
+  // its direction relative to them is learned, and when it alone is in view (the hall's 25 deg
+  // wall after the turn at its corner, out of the URG-04LX's 5.6 m reach of any other wall) it
+  // measures the heading. false: slanted walls are only rejected.
+  bool learn_slanted_walls = true;
+  // A second peak counts as a slanted wall only farther from the axes' peak than
+  // track_window_rad + slanted_track_window_rad (20 deg by default: nearer, the wall's two
+  // readings, as itself and as an axis, overlap and the prediction cannot tell them apart),
+  // ... with at least this fraction of the scan's counted weight, 0.05 .. 1 (min_support applies too).
+  float slanted_min_quality = 0.30f;
+  // Sightings of one direction agree within this [rad], 0.2 .. 3 deg.
+  float slanted_agreement_rad = icam::slam::deg_to_rad(1.0f);
+  // A direction is used only after this many sightings beside the axes, 3 .. 200: clutter
+  // that lines up for a few scans is not remembered as a wall.
+  uint16_t slanted_min_sightings = 10;
+  // When no axis peak lies near the prediction, a learned direction's peak is searched
+  // within this of where the prediction puts it [rad], 1 .. 20 deg. As wide as
+  // track_window_rad: the IMU's yaw change wanders about 3 deg per scan indoors (its
+  // compass), and with 5 deg the hall lost the wall after a few scans and the prediction
+  // wandered until the slanted wall, read as an axis, captured it.
+  float slanted_track_window_rad = icam::slam::deg_to_rad(10.0f);
 };
 
 // Where the caller's prediction comes from (HeadingEstimator::update).

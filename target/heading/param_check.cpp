@@ -38,6 +38,15 @@ ParamIssue check(const HeadingParams& p) {
   ICAM_RETURN_IF_BAD(check_range(p.motion_drift_rate_rps, 0.0f, deg_to_rad(1.0f), "heading.motion_drift_rate_rps"));
   ICAM_RETURN_IF_BAD(check_range(as_float(p.far_peak_confirm_scans), 1.0f, 50.0f, "heading.far_peak_confirm_scans"));
   ICAM_RETURN_IF_BAD(check_range(p.far_peak_agreement_rad, deg_to_rad(0.5f), deg_to_rad(5.0f), "heading.far_peak_agreement_rad"));
+  ICAM_RETURN_IF_BAD(check_range(p.slanted_min_quality, 0.05f, 1.0f, "heading.slanted_min_quality"));
+  ICAM_RETURN_IF_BAD(check_range(p.slanted_agreement_rad, deg_to_rad(0.2f), deg_to_rad(3.0f), "heading.slanted_agreement_rad"));
+  ICAM_RETURN_IF_BAD(check_range(as_float(p.slanted_min_sightings), 3.0f, 200.0f, "heading.slanted_min_sightings"));
+  ICAM_RETURN_IF_BAD(check_range(p.slanted_track_window_rad, deg_to_rad(1.0f), deg_to_rad(20.0f), "heading.slanted_track_window_rad"));
+  // A slanted wall must be able to lie farther than both windows from the axes (45 deg is
+  // the farthest any direction is from them).
+  if (p.learn_slanted_walls && p.track_window_rad + p.slanted_track_window_rad >= deg_to_rad(45.0f)) {
+    return {ParamError::kInconsistent, "heading.slanted_track_window_rad"};
+  }
   // The second refinement pass must be narrower than the first.
   if (p.run_inlier_rad > p.run_max_deviation_rad) return {ParamError::kInconsistent, "heading.run_inlier_rad"};
   return {};

@@ -142,6 +142,101 @@ TEST(HeadingPrediction, NearPeakIsTakenAtOnceWithAVehicleMotionPrediction) {
   EXPECT_NEAR(r.yaw_rad / kDeg, 20.0, 0.5);
 }
 
+// The hall's north-east corner: the north wall (y = 1.5) and the wall cut 25 degrees off the
+// y axis from (17, 1.5) to (22, -9.223), nothing else (the east wall is out of reach).
+World hall_corner_world() {
+  World w;
+  w.add(-2.0, 1.5, 17.0, 1.5);
+  w.add(17.0, 1.5, 22.0, -9.223);
+  return w;
+}
+
+struct CornerRun {
+  double max_error_deg = 0.0;  // over the stretch along the slanted wall alone
+  int slanted_readings = 0;    // scans of that stretch measured from the learned wall
+  int stretch_scans = 0;
+  uint8_t learned = 0;
+  double learned_offset_deg = 0.0;
+};
+
+// Along the north wall with the slanted wall coming into view (its direction is learned),
+// a turn on the spot to -65 deg, then 9 m along the slanted wall alone, 1.5 m from it. The
+// prediction is the previous heading plus the true turn plus a compass error of 2 deg per
+// scan (the hall's IMU wanders about 3 deg per scan indoors).
+CornerRun fly_hall_corner(const HeadingParams& params) {
+  std::mt19937 rng(34);
+  std::normal_distribution<double> imu_error_deg(0.0, 2.0);
+  ScanSpec spec = ScanSpec::urg04lx();
+  spec.range_max_mm = 5600;
+  spec.noise_sigma_m = 0.02;
+  const World w = hall_corner_world();
+  const double ux = std::cos(-65.0 * kDeg), uy = std::sin(-65.0 * kDeg);  // along the cut
+  const double nx = -uy, ny = ux;                                           // its left normal
+  auto on_cut = [&](double s, double& x, double& y) {
+    x = 17.0 + s * ux - 1.5 * nx;
+    y = 1.5 + s * uy - 1.5 * ny;
+  };
+  double x0, y0;
+  on_cut(2.0, x0, y0);
+  auto pose = [&](int k, double& x, double& y, double& yaw) {
+    if (k < 100) {  // along the north wall towards the corner
+      x = 9.0 + (x0 - 9.0) * k / 100.0;
+      y = y0;
+      yaw = 0.0;
+    } else if (k < 120) {  // the turn on the spot
+      x = x0;
+      y = y0;
+      yaw = -65.0 * kDeg * (k - 99) / 20.0;
+    } else {  // along the cut
+      on_cut(2.0 + 0.09 * (k - 119), x, y);
+      yaw = -65.0 * kDeg;
+    }
+  };
+  StandaloneHeadingEstimator<> est(params);
+  double x, y, yaw, yaw_prev = 0.0;
+  pose(0, x, y, yaw);
+  est.reset(static_cast<float>(yaw));
+  CornerRun run;
+  for (int k = 0; k < 220; ++k) {
+    pose(k, x, y, yaw);
+    SimScan s;
+    make_scan(w, x, y, yaw, spec, rng, static_cast<uint32_t>(k) * kScanPeriodMs, s);
+    const double turn = k > 0 ? yaw - yaw_prev + imu_error_deg(rng) * kDeg : 0.0;
+    yaw_prev = yaw;
+    const HeadingResult r = est.update(s.scan, est.yaw_rad() + static_cast<float>(turn),
+                                       PredictionSource::kVehicleMotion);
+    if (k >= 120) {
+      ++run.stretch_scans;
+      if (r.valid && r.from_slanted_wall) ++run.slanted_readings;
+      run.max_error_deg = std::max(run.max_error_deg, std::fabs(r.yaw_rad - yaw) / kDeg);
+    }
+  }
+  run.learned = est.slanted_direction_count();
+  if (run.learned > 0) run.learned_offset_deg = est.slanted_directions()[0].offset_rad / kDeg;
+  return run;
+}
+
+TEST(HeadingPrediction, LearnedSlantedWallHoldsTheHeadingWhenItAloneIsInView) {
+  const CornerRun run = fly_hall_corner(HeadingParams{});
+  std::printf("hall corner, slanted wall learned at %.2f deg: %d of %d scans read from it, max error %.2f deg\n",
+              run.learned_offset_deg, run.slanted_readings, run.stretch_scans, run.max_error_deg);
+  ASSERT_EQ(run.learned, 1);
+  // The cut's direction -65 deg votes for a yaw 65 deg past the axes' (folded).
+  EXPECT_NEAR(run.learned_offset_deg, 65.0, 0.3);
+  EXPECT_GE(run.slanted_readings, run.stretch_scans * 9 / 10);
+  EXPECT_LT(run.max_error_deg, 1.0);
+}
+
+TEST(HeadingPrediction, WithoutTheLearnedWallTheCompassErrorAccumulates) {
+  HeadingParams params;
+  params.learn_slanted_walls = false;
+  const CornerRun run = fly_hall_corner(params);
+  std::printf("hall corner, no slanted walls learned: max error %.2f deg\n", run.max_error_deg);
+  EXPECT_EQ(run.learned, 0);
+  EXPECT_EQ(run.slanted_readings, 0);
+  EXPECT_GT(run.max_error_deg, 5.0);
+}
+
 TEST(HeadingPrediction, ParameterRangesAreChecked) {
   HeadingParams p;
   EXPECT_TRUE(check(p).ok());
@@ -152,6 +247,17 @@ TEST(HeadingPrediction, ParameterRangesAreChecked) {
   EXPECT_FALSE(check(p).ok());
   p = HeadingParams{};
   p.far_peak_agreement_rad = icam::slam::deg_to_rad(10.0f);
+  EXPECT_FALSE(check(p).ok());
+  p = HeadingParams{};
+  p.track_window_rad = icam::slam::deg_to_rad(40.0f);  // + 10 deg: no wall can lie beyond both
+  EXPECT_EQ(check(p).error, control::ParamError::kInconsistent);
+  p.learn_slanted_walls = false;
+  EXPECT_TRUE(check(p).ok());
+  p = HeadingParams{};
+  p.slanted_min_sightings = 1;
+  EXPECT_FALSE(check(p).ok());
+  p = HeadingParams{};
+  p.slanted_track_window_rad = icam::slam::deg_to_rad(30.0f);
   EXPECT_FALSE(check(p).ok());
 }
 

@@ -46,7 +46,8 @@ struct RelationErrors {
 // Runs the estimator over the log (with odometry's yaw change as the prediction when
 // use_odometry) and scores it on the relations.
 RelationErrors run_log(const std::vector<LogScan>& log, const std::vector<Relation>& rel,
-                       bool use_odometry) {
+                       bool use_odometry,
+                       PredictionSource source = PredictionSource::kContinuity) {
   StandaloneHeadingEstimator<> est;
   std::vector<double> yaw(log.size());
   std::vector<bool> valid(log.size());
@@ -57,7 +58,7 @@ RelationErrors run_log(const std::vector<LogScan>& log, const std::vector<Relati
     HeadingResult r;
     if (use_odometry && i > 0) {
       const double d = std::remainder(log[i].odom_theta - log[i - 1].odom_theta, 2 * kPi);
-      r = est.update(scan, est.yaw_rad() + static_cast<float>(d));
+      r = est.update(scan, est.yaw_rad() + static_cast<float>(d), source);
     } else {
       r = est.update(scan);
     }
@@ -109,7 +110,12 @@ TEST(HeadingRealLog, AcesRelativeYawMatchesTheGroundTruthRelations) {
   // Laser only: continuity from the previous heading; the robot turns on the spot faster
   // than a quadrotor does, so this is harder.
   const RelationErrors laser = run_log(log, rel, false);
-  for (const auto& [name, e] : {std::pair{"with odometry prediction", odo}, std::pair{"laser only", laser}}) {
+  // Odometry's yaw change declared a vehicle-motion prediction (as the SLAM board declares
+  // the IMU's): far peaks held to the drift bound and the confirmation, slanted walls used
+  // only where no axis is near the prediction or the axis is that wall read as one.
+  const RelationErrors motion = run_log(log, rel, true, PredictionSource::kVehicleMotion);
+  for (const auto& [name, e] : {std::pair{"with odometry prediction", odo}, std::pair{"laser only", laser},
+                                std::pair{"with odometry as vehicle motion", motion}}) {
     std::printf(
         "ACES heading %s: %d relations, rms %.3f deg, median %.3f deg, 95%% below %.3f deg; "
         "%d relations between measured scans, rms %.3f deg; scans without a measurement %d of %zu\n",
@@ -122,6 +128,12 @@ TEST(HeadingRealLog, AcesRelativeYawMatchesTheGroundTruthRelations) {
   EXPECT_LE(odo.measured_rms_deg, 1.2);
   EXPECT_GE(odo.measured, 900);
   EXPECT_LE(laser.median_deg, 0.6);
+  // No worse than the continuity reading of the same prediction (measured: RMS 1.43 deg
+  // against 1.56, 95th percentile 3.10 against 3.07).
+  EXPECT_LE(motion.median_deg, 0.5);
+  EXPECT_LE(motion.p95_deg, 3.5);
+  EXPECT_LE(motion.measured_rms_deg, 1.2);
+  EXPECT_LE(motion.rms_deg, odo.rms_deg + 0.05);
 }
 
 }  // namespace
