@@ -126,11 +126,10 @@ void SlamBoard::step() {
   send_periodic(now_ms);
 }
 
-float SlamBoard::predicted_yaw_rad(bool nav_fresh, heading::PredictionSource& source) {
+float SlamBoard::predicted_yaw_rad(bool nav_fresh) {
   // The previous heading plus the vehicle's own yaw change since the previous scan. The IMU's
   // yaw has its own zero, but its change is the vehicle's turn.
   float predicted = heading_.yaw_rad();
-  source = heading::PredictionSource::kContinuity;
   if (!params_.predict_heading_from_vehicle || !nav_fresh) {
     have_vehicle_yaw_ = false;
     return predicted;
@@ -144,8 +143,6 @@ float SlamBoard::predicted_yaw_rad(bool nav_fresh, heading::PredictionSource& so
     const float max_rad = params_.max_vehicle_yaw_rate_rps * static_cast<float>(nav_.stamp_ms - last_vehicle_yaw_ms_) * 0.001f;
     if (fabsf(delta) <= max_rad) {
       predicted += delta;
-      // Good to the IMU's drift: a wall far from it is a slanted one (target/heading).
-      source = heading::PredictionSource::kVehicleMotion;
     } else {
       ++vehicle_yaw_jumps_;  // the IMU's new zero is taken as it is: later changes are turns again
     }
@@ -169,9 +166,7 @@ void SlamBoard::process_scan(uint32_t now_ms) {
 
   const bool nav_fresh = have_nav_ && (now_ms - nav_rx_ms_) < params_.nav_state_timeout_ms;
   const uint32_t t0_us = clock_.profile_us();
-  heading::PredictionSource source = heading::PredictionSource::kContinuity;
-  const float predicted_rad = predicted_yaw_rad(nav_fresh, source);
-  const heading::HeadingResult heading = heading_.update(scan, predicted_rad, source);
+  const heading::HeadingResult heading = heading_.update(scan, predicted_yaw_rad(nav_fresh));
   heading_quality_ = percent(heading.quality);
   const float yaw_rad = heading_.yaw_rad();
 

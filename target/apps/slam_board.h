@@ -89,8 +89,7 @@ class SlamBoard final : private boardlink::Handler {
   void read_board_link();
   void process_scan(uint32_t now_ms);
   void send_invalid_pose(uint32_t stamp_ms);
-  // The heading's prediction for this scan; source says whether the vehicle's yaw change is in it.
-  float predicted_yaw_rad(bool nav_fresh, heading::PredictionSource& source);
+  float predicted_yaw_rad(bool nav_fresh);
   void publish_map();
   void send_periodic(uint32_t now_ms);
   static telemetry::MapLineData to_wire(const slam::MapLine& line);
