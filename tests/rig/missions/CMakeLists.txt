@@ -33,8 +33,10 @@ endforeach()
 icam_mission(room_pilot_faults room_pilot_faults)
 # office and hall are flown by hand for now (`benchrig run fixtures/scenarios/office.yaml`):
 # office completes but fails its map criteria (its doorways: the estimate drifts along the
-# corridor of doors). hall (URG-04LX, 5.6 m) no longer hits a wall (the nav board dead-reckons
-# the axis the scan does not measure) and completes, but fails its map and heading criteria:
-# in the on-the-spot turn at the 25° wall no orthogonal wall is in view, and the heading
-# estimator takes the 25° wall for an axis (24.8° off for 45 s; target/heading). They join
+# corridor of doors). hall (URG-04LX, 5.6 m) completes without collision and meets its heading
+# criterion (the 25° wall is learned beside the axes and measures the heading where it alone
+# is in view: RMS 0.38°, max 2.16°), but fails its map criteria (mean error 0.47 m, precision
+# 0.29, recall 0.23): the position along the axis no wall within 5.6 m measures is dead
+# reckoning (x 0.61 m short after the 12 m of north wall, y 0.79 m after the 11.8 m of the
+# 25° wall), and the walls first seen after those stretches are mapped that far off. They join
 # this list when they pass, rather than sit here failing every CI run.
