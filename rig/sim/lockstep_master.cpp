@@ -91,6 +91,22 @@ void LockstepMaster::handshake(uint64_t start_t_us) {
   wait([this] { return got_hello_; }, "Hello", 0.0);
 }
 
+bool LockstepMaster::read_clock() {
+  uint8_t buf[512];
+  for (;;) {
+    const ssize_t n = ::read(fd_, buf, sizeof buf);
+    if (n > 0) {
+      rx_.push(icam::ByteView(buf, static_cast<std::size_t>(n)));
+      // A short read took all the socket held: no second read to be told it is empty.
+      if (static_cast<std::size_t>(n) < sizeof buf) return true;
+      continue;
+    }
+    if (n == 0) return false;
+    if (errno == EINTR) continue;
+    return true;
+  }
+}
+
 void LockstepMaster::run_until(uint64_t t_us, double tick_start_s) {
   icam::lockstep::RunUntil run;
   run.t_us = t_us;
@@ -98,15 +114,44 @@ void LockstepMaster::run_until(uint64_t t_us, double tick_start_s) {
   for (std::size_t i = 0; i < wires_.size(); ++i) run.written.bytes[i] = wires_[i]->stats().bytes_to_board;
   got_done_ = false;
   send(run);
-  wait(
-      [&] {
-        if (!got_done_) return false;
-        for (std::size_t i = 0; i < wires_.size(); ++i)
-          if (received_[i] < done_.written.bytes[i]) return false;
-        return true;
-      },
-      "Done", tick_start_s);
+  // The tick's system calls are the lockstep's cost (docs/performance.md): sleep in one poll
+  // until the firmware answers, read its Done, then read from each wire exactly the bytes
+  // it counts. A wire's bytes that come before the Done are read as they come (a firmware
+  // blocked on a full pty must be drained to finish its tick).
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(options_.reply_timeout_ms);
+  auto check_deadline = [&] {
+    if (std::chrono::steady_clock::now() > deadline)
+      throw std::runtime_error("lockstep: no Done from the firmware within " + std::to_string(options_.reply_timeout_ms) +
+                               " ms");
+  };
+  pollfds_.resize(wires_.size() + 1);
+  while (!got_done_) {
+    pollfds_[0] = {fd_, POLLIN, 0};
+    for (std::size_t i = 0; i < wires_.size(); ++i) pollfds_[i + 1] = {wires_[i]->link().fd(), POLLIN, 0};
+    const int ready = ::poll(pollfds_.data(), pollfds_.size(), kPollSliceMs);
+    if (ready > 0 && (pollfds_[0].revents & (POLLIN | POLLHUP | POLLERR)) != 0) {
+      if (!read_clock()) throw std::runtime_error("lockstep: the firmware closed the clock channel while the rig waited for Done");
+      if (got_quit_) throw std::runtime_error("lockstep: the firmware quit while the rig waited for Done");
+    }
+    if (got_done_) break;
+    for (std::size_t i = 0; i < wires_.size(); ++i)
+      if (ready > 0 && (pollfds_[i + 1].revents & POLLIN) != 0)
+        received_[i] += wires_[i]->read_from_board(tick_start_s, SIZE_MAX);
+    check_deadline();
+  }
   if (done_.t_us != t_us) throw std::runtime_error("lockstep: the firmware answered for another time");
+  for (std::size_t i = 0; i < wires_.size(); ++i) {
+    // ptys deliver asynchronously: a count not reached yet is waited for on that wire.
+    while (received_[i] < done_.written.bytes[i]) {
+      const std::size_t n = wires_[i]->read_from_board(tick_start_s, done_.written.bytes[i] - received_[i]);
+      received_[i] += n;
+      if (n > 0) continue;
+      check_deadline();
+      pollfd p{wires_[i]->link().fd(), POLLIN, 0};
+      ::poll(&p, 1, kPollSliceMs);
+    }
+    wires_[i]->board_quiet(tick_start_s);
+  }
   ++ticks_;
 }
 

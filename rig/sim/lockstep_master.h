@@ -4,6 +4,8 @@
 // with the firmware's own counts; it reads the ptys until it has that many from each, so a
 // tick is complete however the kernel chunked the bytes. Same seed, same bytes.
 #pragma once
+#include <poll.h>
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -41,6 +43,11 @@ class LockstepMaster final : private icam::lockstep::Handler {
   // Reads the clock channel and the wires until pred() or the time-out.
   template <typename Pred>
   void wait(Pred pred, const char* what, double tick_start_s);
+  // Reads what the clock channel holds into rx_. False when the firmware closed it.
+  bool read_clock();
+
+  // ms: one poll's sleep while waiting (the reply time-out is checked between them)
+  static constexpr int kPollSliceMs = 20;
 
   int fd_;
   std::vector<Wire*> wires_;
@@ -53,6 +60,7 @@ class LockstepMaster final : private icam::lockstep::Handler {
   bool got_quit_ = false;
   icam::lockstep::Done done_{};
   std::vector<uint64_t> received_;  // bytes read from each wire so far
+  std::vector<pollfd> pollfds_;      // the clock channel, then the wires
   uint64_t ticks_ = 0;
 };
 

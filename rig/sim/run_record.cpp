@@ -6,8 +6,10 @@
 
 namespace rig::sim {
 
-LineFile::LineFile(const std::filesystem::path& path, std::string_view header)
-    : file_(std::fopen(path.c_str(), "w")) {
+LineFile::LineFile(const std::filesystem::path& path, std::string_view header, double flush_period_s)
+    : file_(std::fopen(path.c_str(), "w")),
+      flush_period_(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+          std::chrono::duration<double>(flush_period_s))) {
   if (!file_) throw std::runtime_error("cannot write " + path.string());
   if (!header.empty()) line(header);
 }
@@ -16,7 +18,15 @@ void LineFile::line(std::string_view text) {
   if (!file_) return;
   std::fwrite(text.data(), 1, text.size(), file_.get());
   std::fputc('\n', file_.get());
-  std::fflush(file_.get());
+  if (flush_period_.count() <= 0) {
+    std::fflush(file_.get());
+    return;
+  }
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last_flush_ >= flush_period_) {
+    std::fflush(file_.get());
+    last_flush_ = now;
+  }
 }
 
 RunRecord::RunRecord(std::filesystem::path dir) : dir_(std::move(dir)) {
@@ -24,8 +34,9 @@ RunRecord::RunRecord(std::filesystem::path dir) : dir_(std::move(dir)) {
   std::filesystem::create_directories(dir_, ec);
   if (ec) throw std::runtime_error("cannot create run folder " + dir_.string() + ": " + ec.message());
   events_ = LineFile(path("events.jsonl"));
-  ground_truth_ = LineFile(path("ground_truth.csv"), "t_s,x_m,y_m,z_m,yaw_rad,roll_rad,pitch_rad,vx_mps,vy_mps");
-  board_pose_ = LineFile(path("board_pose.csv"), "t_s,board_ms,x_m,y_m,yaw_rad");
+  ground_truth_ = LineFile(path("ground_truth.csv"), "t_s,x_m,y_m,z_m,yaw_rad,roll_rad,pitch_rad,vx_mps,vy_mps",
+                           kStepFileFlushPeriodS);
+  board_pose_ = LineFile(path("board_pose.csv"), "t_s,board_ms,x_m,y_m,yaw_rad", kStepFileFlushPeriodS);
 }
 
 void RunRecord::event(double t_s, std::string_view kind, nlohmann::json fields) {

@@ -1,6 +1,7 @@
 // The run folder: everything a run produced, written as the run goes and flushed, so a run
 // that is interrupted (Ctrl-C, SIGTERM, a firmware that dies) keeps all it had up to then.
 #pragma once
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -11,11 +12,16 @@
 
 namespace rig::sim {
 
-// A text file appended line by line and flushed after each line.
+// A text file appended line by line and flushed after each line, or (flush_period_s > 0)
+// after the first line once flush_period_s of wall time has passed since the last flush,
+// and when closed: a line at 50 Hz of simulated time is a write per 20 ms of simulated
+// time, a system call per two lockstep ticks at 100x (docs/performance.md), and a run that
+// is killed without warning (SIGKILL) loses at most that period; SIGINT, SIGTERM and a rig
+// fault close the files.
 class LineFile {
  public:
   LineFile() = default;
-  explicit LineFile(const std::filesystem::path& path, std::string_view header = {});
+  explicit LineFile(const std::filesystem::path& path, std::string_view header = {}, double flush_period_s = 0.0);
   void line(std::string_view text);
   bool is_open() const { return file_ != nullptr; }
 
@@ -24,7 +30,13 @@ class LineFile {
     void operator()(std::FILE* f) const { std::fclose(f); }
   };
   std::unique_ptr<std::FILE, Closer> file_;
+  std::chrono::steady_clock::duration flush_period_{};
+  std::chrono::steady_clock::time_point last_flush_{};
 };
+
+// s of wall time between flushes of the two per-step files (ground truth, board poses).
+// Events stay flushed line by line: tests and tools follow them during a run.
+inline constexpr double kStepFileFlushPeriodS = 0.2;
 
 class RunRecord {
  public:

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <exception>
 
 namespace rig::sim {
@@ -93,43 +94,52 @@ void Wire::set_connected(bool connected) {
 }
 
 std::size_t Wire::collect_from_board(double sent_from_s) {
-  if (link_broken_ || !connected_) return 0;
-  std::array<uint8_t, 4096> buffer{};
   std::size_t total = 0;
+  for (;;) {
+    const std::size_t n = read_from_board(sent_from_s, SIZE_MAX);
+    if (n == 0) break;
+    total += n;
+  }
+  board_quiet(sent_from_s);
+  return total;
+}
+
+std::size_t Wire::read_from_board(double sent_from_s, std::size_t max_bytes) {
+  if (link_broken_ || !connected_ || max_bytes == 0) return 0;
+  std::array<uint8_t, 4096> buffer{};
+  const std::size_t want = std::min(max_bytes, buffer.size());
   try {
-    for (;;) {
-      const std::size_t n = link_.read_available(buffer);
-      if (n == 0) {
-        if (fault_hook_) {
-          // Let a delay fault release what it holds even when the board is quiet.
-          fault_scratch_.clear();
-          fault_hook_->from_board(fault_scratch_, sent_from_s);
-          if (!fault_scratch_.empty()) from_board_.enqueue(fault_scratch_, sent_from_s);
-        }
-        break;
-      }
-      total += n;
-      stats_.bytes_from_board += n;
-      std::span<const uint8_t> bytes(buffer.data(), n);
-      if (fault_hook_) {
-        fault_scratch_.assign(buffer.begin(), buffer.begin() + static_cast<std::ptrdiff_t>(n));
-        fault_hook_->from_board(fault_scratch_, sent_from_s);
-        bytes = fault_scratch_;
-      }
-      from_board_.enqueue(bytes, sent_from_s);
-      if (capture_) {
-        scratch_times_.assign(n, sent_from_s);
-        for (std::size_t i = 0; i < n; ++i)
-          scratch_times_[i] = sent_from_s + static_cast<double>(i) * from_board_.byte_time_s();
-        capture_->record(capture_wire_, transport::Direction::kBoardToRig,
-                         std::span<const uint8_t>(buffer.data(), n), scratch_times_);
-      }
+    const std::size_t n = link_.read_available(std::span<uint8_t>(buffer.data(), want));
+    if (n == 0) return 0;
+    stats_.bytes_from_board += n;
+    std::span<const uint8_t> bytes(buffer.data(), n);
+    if (fault_hook_) {
+      fault_scratch_.assign(buffer.begin(), buffer.begin() + static_cast<std::ptrdiff_t>(n));
+      fault_hook_->from_board(fault_scratch_, sent_from_s);
+      bytes = fault_scratch_;
     }
+    from_board_.enqueue(bytes, sent_from_s);
+    if (capture_) {
+      scratch_times_.assign(n, sent_from_s);
+      for (std::size_t i = 0; i < n; ++i)
+        scratch_times_[i] = sent_from_s + static_cast<double>(i) * from_board_.byte_time_s();
+      capture_->record(capture_wire_, transport::Direction::kBoardToRig,
+                       std::span<const uint8_t>(buffer.data(), n), scratch_times_);
+    }
+    return n;
   } catch (const std::exception& e) {
     link_broken_ = true;
     link_error_ = e.what();
+    return 0;
   }
-  return total;
+}
+
+void Wire::board_quiet(double sent_from_s) {
+  if (link_broken_ || !connected_ || !fault_hook_) return;
+  // Let a delay fault release what it holds even when the board is quiet.
+  fault_scratch_.clear();
+  fault_hook_->from_board(fault_scratch_, sent_from_s);
+  if (!fault_scratch_.empty()) from_board_.enqueue(fault_scratch_, sent_from_s);
 }
 
 void Wire::refresh_board_bit_rate() {

@@ -37,6 +37,12 @@ class Wire {
   // Reads what the board has written and queues it on the line towards the device, as sent
   // from sent_from_s on (the board's UART already paced it). Returns the number of bytes.
   std::size_t collect_from_board(double sent_from_s);
+  // The two halves of collect_from_board, for a caller that knows how many bytes the board
+  // has written (lockstep's Done counts them): one read of at most max_bytes (0 when none
+  // is waiting: no second read to find the fd empty), and the end of the board's bytes for
+  // this step (a delay fault releases what it holds). Same bytes, same order, fewer calls.
+  std::size_t read_from_board(double sent_from_s, std::size_t max_bytes);
+  void board_quiet(double sent_from_s);
   // Faults on this wire (rig/faults); nullptr: none.
   void set_fault_hook(faults::WireFaultHook* hook) { fault_hook_ = hook; }
   // The cable: while disconnected, nothing reaches the board (bytes due are lost, not

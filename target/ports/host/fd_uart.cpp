@@ -65,12 +65,15 @@ size_t FdUart::write(const uint8_t* data, size_t size) {
   return n;
 }
 
-long FdUart::pump_rx() {
+long FdUart::pump_rx(uint64_t until_total) {
   if (fd_ < 0) return -1;
   long taken = 0;
   uint8_t chunk[512];
   for (;;) {
-    ssize_t got = ::read(fd_, chunk, sizeof chunk);
+    if (bytes_read_total_ >= until_total) return taken;
+    const uint64_t left = until_total - bytes_read_total_;
+    const size_t want = left < sizeof chunk ? static_cast<size_t>(left) : sizeof chunk;
+    ssize_t got = ::read(fd_, chunk, want);
     if (got > 0) {
       for (ssize_t i = 0; i < got; ++i) {
         if (rx_count_ < params_.rx_capacity_bytes) {

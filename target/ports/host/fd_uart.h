@@ -51,7 +51,9 @@ class FdUart final : public hal::Uart {
 
   // Moves bytes waiting on the fd into the receive ring (counting overruns when it is full).
   // Returns the number of bytes taken off the fd; -1 when the fd reported an error or hang-up.
-  long pump_rx();
+  // until_total: stop as soon as bytes_read_total() reaches it (lockstep knows how many the
+  // rig wrote: no read to find the fd empty, which costs a read and a poll on a tty).
+  long pump_rx(uint64_t until_total = UINT64_MAX);
   // Sends to the fd the bytes the line would have carried by now_us, blocking until the
   // kernel has taken them (lockstep needs every counted byte out before "done").
   // Returns false on a write error.

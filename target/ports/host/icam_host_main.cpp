@@ -28,6 +28,8 @@ constexpr int kExitOk = 0;
 constexpr int kExitUsage = 2;
 constexpr int kExitFault = 3;
 constexpr int kLockstepWaitMs = 10000;  // ms: the rig's bytes must arrive within this
+constexpr int kClockPollMs = 200;       // ms: one sleep waiting for the rig (then g_stop is checked)
+constexpr int kPortPollMs = 50;         // ms: one sleep waiting for the rig's bytes on the ports
 
 volatile sig_atomic_t g_stop = 0;
 void on_signal(int) { g_stop = 1; }
@@ -198,17 +200,26 @@ class LockstepPeer final : public icam::lockstep::Handler {
   bool next() {
     got_ = false;
     uint8_t buf[256];
+    // Sleep first: the rig answers a Done after a tick of its own, so a read straight away
+    // would only be told EAGAIN (a system call per tick for nothing).
+    bool readable = false;
     while (!got_) {
       if (g_stop) return false;
+      if (!readable) {
+        pollfd p{fd_, POLLIN, 0};
+        readable = ::poll(&p, 1, kClockPollMs) > 0;
+        continue;
+      }
       const ssize_t n = ::read(fd_, buf, sizeof buf);
       if (n > 0) {
         rx_.push(icam::ByteView(buf, static_cast<size_t>(n)));
+        // A short read took all the socket held: sleep again rather than read EAGAIN.
+        readable = static_cast<size_t>(n) == sizeof buf;
         continue;
       }
       if (n < 0 && errno == EINTR) continue;
       if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) {
-        pollfd p{fd_, POLLIN, 0};
-        ::poll(&p, 1, 200);
+        readable = false;
         continue;
       }
       return false;
@@ -286,14 +297,28 @@ int run_lockstep(int fd, icam::apps::SlamBoard& slam, icam::apps::NavBoard& nav)
     if (peer.kind != LockstepPeer::Kind::kRun) continue;
     const icam::lockstep::RunUntil& run = peer.run;
     // Wait until every byte the rig wrote up to t has arrived (ptys deliver asynchronously).
+    // One poll over the ports says which have bytes or hung up; only those are read, and
+    // each only up to the rig's count (no read to find it empty): a quiet tick costs this
+    // one poll instead of a read and a poll per port.
     const uint64_t wait_start = monotonic_us();
+    int poll_ms = 0;
     for (;;) {
+      pollfd fds[icam::lockstep::kMaxPorts];
+      for (uint8_t i = 0; i < port_count; ++i) fds[i] = {ports[i]->fd(), POLLIN, 0};
+      ::poll(fds, port_count, poll_ms);
       bool caught_up = true;
       for (uint8_t i = 0; i < port_count && i < run.written.count; ++i) {
-        // A hang-up is a pulled cable: the rig counts no bytes to a port it has closed, and
-        // plugs a new pty in behind the same path; open it again as soon as it is there.
-        if (ports[i]->pump_rx() < 0 && ports[i]->hung_up() && ports[i]->try_reopen()) ports[i]->pump_rx();
-        if (ports[i]->bytes_read_total() < run.written.bytes[i]) caught_up = false;
+        FdUart& port = *ports[i];
+        if (port.fd() < 0) {
+          // A hang-up is a pulled cable: the rig counts no bytes to a port it has closed, and
+          // plugs a new pty in behind the same path; open it again as soon as it is there.
+          if (port.hung_up() && port.try_reopen()) port.pump_rx();
+        } else if ((fds[i].revents & (POLLHUP | POLLERR | POLLNVAL)) != 0) {
+          if (port.pump_rx() < 0 && port.hung_up() && port.try_reopen()) port.pump_rx();
+        } else if ((fds[i].revents & POLLIN) != 0) {
+          port.pump_rx(run.written.bytes[i]);
+        }
+        if (port.bytes_read_total() < run.written.bytes[i]) caught_up = false;
       }
       if (caught_up) break;
       if (monotonic_us() - wait_start > static_cast<uint64_t>(kLockstepWaitMs) * 1000u) {
@@ -302,9 +327,7 @@ int run_lockstep(int fd, icam::apps::SlamBoard& slam, icam::apps::NavBoard& nav)
         fprintf(stderr, "icam-host: lockstep: bytes from the rig did not arrive in %d ms\n", kLockstepWaitMs);
         return kExitFault;
       }
-      pollfd fds[icam::lockstep::kMaxPorts];
-      for (uint8_t i = 0; i < port_count; ++i) fds[i] = {ports[i]->fd(), POLLIN, 0};
-      ::poll(fds, port_count, 50);
+      poll_ms = kPortPollMs;
     }
     g_clock.set_us(run.t_us);
     slam.step();
