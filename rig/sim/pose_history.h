@@ -19,6 +19,7 @@ class PoseHistory {
   explicit PoseHistory(double keep_s = 2.0) : keep_s_(keep_s) {}
 
   void add(const TruePose& p) {
+    has_last_ = false;  // the answer kept for the last query may have changed
     poses_.push_back(p);
     while (!poses_.empty() && poses_.front().t_s < p.t_s - keep_s_) {
       poses_.pop_front();
@@ -29,7 +30,22 @@ class PoseHistory {
   // Linear interpolation (yaw on the circle); clamps to the oldest/newest pose kept. The
   // Hokuyo twin asks for nearly increasing times (one sweep after another), so the search
   // starts where the last one ended: this is on the hot path (three casts per laser step).
+  // The twin asks three times for each step's pose (the beam's centre and both edges), so
+  // the last answer is kept until the next add().
   TruePose at(double t_s) const {
+    if (has_last_ && t_s == last_query_s_) return last_;
+    last_ = interpolate(t_s);
+    last_query_s_ = t_s;
+    has_last_ = true;
+    return last_;
+  }
+
+  bool empty() const { return poses_.empty(); }
+  const TruePose& latest() const { return poses_.back(); }
+
+ private:
+  // Linear interpolation (yaw on the circle); clamps to the oldest/newest pose kept.
+  TruePose interpolate(double t_s) const {
     if (poses_.empty()) return {};
     if (t_s <= poses_.front().t_s) return poses_.front();
     if (t_s >= poses_.back().t_s) return poses_.back();
@@ -47,10 +63,6 @@ class PoseHistory {
             lerp(a.pitch_rad, b.pitch_rad)};
   }
 
-  bool empty() const { return poses_.empty(); }
-  const TruePose& latest() const { return poses_.back(); }
-
- private:
   // Into (-pi, pi]; the angles here are at most a few turns off, so no division is needed.
   static double wrap_pi(double a) {
     while (a > M_PI) a -= 2.0 * M_PI;
@@ -61,6 +73,9 @@ class PoseHistory {
   double keep_s_;
   std::deque<TruePose> poses_;
   mutable std::size_t cursor_ = 0;
+  mutable bool has_last_ = false;
+  mutable double last_query_s_ = 0.0;
+  mutable TruePose last_;
 };
 
 }  // namespace rig::sim
