@@ -1,6 +1,7 @@
 #include "rig/sim/mission.h"
 
 #include <fcntl.h>
+#include <sys/resource.h>
 #include <signal.h>
 #include <sys/socket.h>
 #include <unistd.h>
@@ -722,6 +723,36 @@ int Mission::finish() {
       record_->event(sim_end_s_, "report_error", {{"reason", std::string("faults: ") + e.what()}});
     }
     record_->event(sim_end_s_, "faults", faults);
+  }
+
+  if (options_.target == Target::kHost) {
+    // The CPU the run cost, per process (getrusage: the rig itself, and icam-host, reaped by
+    // now). On a shared machine the wall time measures the load; these do not (much).
+    rusage self{}, children{};
+    ::getrusage(RUSAGE_SELF, &self);
+    ::getrusage(RUSAGE_CHILDREN, &children);
+    auto seconds = [](const timeval& tv) { return static_cast<double>(tv.tv_sec) + static_cast<double>(tv.tv_usec) * 1e-6; };
+    const double rig_s = seconds(self.ru_utime) + seconds(self.ru_stime);
+    const double fw_s = seconds(children.ru_utime) + seconds(children.ru_stime);
+    nlohmann::json cpu = {{"what", "CPU time (user + system) of benchrig and of icam-host over the whole run, and per "
+                                   "simulated second; cpu_real_time_factor = simulated time / both CPU times"},
+                          {"rig_user_s", seconds(self.ru_utime)}, {"rig_sys_s", seconds(self.ru_stime)},
+                          {"firmware_user_s", seconds(children.ru_utime)}, {"firmware_sys_s", seconds(children.ru_stime)},
+                          {"rig_context_switches", self.ru_nvcsw + self.ru_nivcsw},
+                          {"lockstep_ticks", lockstep_ ? lockstep_->ticks() : 0}};
+    if (sim_end_s_ > 0) {
+      cpu["rig_ms_per_sim_s"] = rig_s / sim_end_s_ * 1e3;
+      cpu["firmware_ms_per_sim_s"] = fw_s / sim_end_s_ * 1e3;
+      if (rig_s + fw_s > 0) cpu["cpu_real_time_factor"] = sim_end_s_ / (rig_s + fw_s);
+    }
+    try {
+      std::ifstream in(record_->path("report.json"));
+      nlohmann::json j = nlohmann::json::parse(in);
+      j["cpu"] = cpu;
+      record_->write_atomically("report.json", j.dump(2) + "\n");
+    } catch (const std::exception& e) {
+      record_->event(sim_end_s_, "report_error", {{"reason", std::string("cpu: ") + e.what()}});
+    }
   }
 
   if (wall_clock_) {
