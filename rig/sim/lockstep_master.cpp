@@ -1,6 +1,9 @@
 #include "rig/sim/lockstep_master.h"
 
+#include <fcntl.h>
 #include <poll.h>
+#include <sys/socket.h>
+#include <sys/time.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -21,6 +24,22 @@ LockstepMaster::LockstepMaster(int fd, std::vector<Wire*> wires,
       received_(wires_.size(), 0) {
   if (wires_.size() != kinds_.size() || wires_.empty() || wires_.size() > icam::lockstep::kMaxPorts)
     throw std::invalid_argument("LockstepMaster: 1..4 wires, one kind each");
+  // A blocking socket with a receive time-out: waiting for Done is one recv per tick that
+  // sleeps until the firmware answers (a poll and then a read would be two), and still
+  // wakes every slice to drain the wires and check the reply time-out.
+  int type = 0;
+  socklen_t len = sizeof type;
+  if (::getsockopt(fd_, SOL_SOCKET, SO_TYPE, &type, &len) != 0)
+    throw std::invalid_argument("LockstepMaster: the clock channel must be a socket");
+  timeval slice{};
+  slice.tv_sec = kPollSliceMs / 1000;
+  slice.tv_usec = (kPollSliceMs % 1000) * 1000;
+  if (::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &slice, sizeof slice) != 0 ||
+      ::setsockopt(fd_, SOL_SOCKET, SO_SNDTIMEO, &slice, sizeof slice) != 0)
+    throw std::runtime_error(std::string("LockstepMaster: cannot set the clock channel's time-outs: ") + std::strerror(errno));
+  const int flags = ::fcntl(fd_, F_GETFL);
+  if (flags < 0 || ::fcntl(fd_, F_SETFL, flags & ~O_NONBLOCK) != 0)
+    throw std::runtime_error(std::string("LockstepMaster: cannot make the clock channel blocking: ") + std::strerror(errno));
 }
 
 void LockstepMaster::on_hello(const icam::lockstep::Hello& m) {
@@ -60,7 +79,7 @@ void LockstepMaster::wait(Pred pred, const char* what, double tick_start_s) {
   for (;;) {
     // Drain everything that is already there before deciding.
     for (;;) {
-      const ssize_t n = ::read(fd_, buf, sizeof buf);
+      const ssize_t n = ::recv(fd_, buf, sizeof buf, MSG_DONTWAIT);
       if (n > 0) {
         rx_.push(icam::ByteView(buf, static_cast<std::size_t>(n)));
         continue;
@@ -91,22 +110,6 @@ void LockstepMaster::handshake(uint64_t start_t_us) {
   wait([this] { return got_hello_; }, "Hello", 0.0);
 }
 
-bool LockstepMaster::read_clock() {
-  uint8_t buf[512];
-  for (;;) {
-    const ssize_t n = ::read(fd_, buf, sizeof buf);
-    if (n > 0) {
-      rx_.push(icam::ByteView(buf, static_cast<std::size_t>(n)));
-      // A short read took all the socket held: no second read to be told it is empty.
-      if (static_cast<std::size_t>(n) < sizeof buf) return true;
-      continue;
-    }
-    if (n == 0) return false;
-    if (errno == EINTR) continue;
-    return true;
-  }
-}
-
 void LockstepMaster::run_until(uint64_t t_us, double tick_start_s) {
   icam::lockstep::RunUntil run;
   run.t_us = t_us;
@@ -114,29 +117,30 @@ void LockstepMaster::run_until(uint64_t t_us, double tick_start_s) {
   for (std::size_t i = 0; i < wires_.size(); ++i) run.written.bytes[i] = wires_[i]->stats().bytes_to_board;
   got_done_ = false;
   send(run);
-  // The tick's system calls are the lockstep's cost (docs/performance.md): sleep in one poll
-  // until the firmware answers, read its Done, then read from each wire exactly the bytes
-  // it counts. A wire's bytes that come before the Done are read as they come (a firmware
-  // blocked on a full pty must be drained to finish its tick).
+  // The tick's system calls are the lockstep's cost (docs/performance.md): one recv sleeps
+  // until the firmware's Done (or a slice passes), then each wire is read for exactly the
+  // bytes the Done counts. Every slice without an answer the wires are drained (a firmware
+  // blocked on a full pty must be able to finish its tick) and the time-out is checked.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(options_.reply_timeout_ms);
   auto check_deadline = [&] {
     if (std::chrono::steady_clock::now() > deadline)
       throw std::runtime_error("lockstep: no Done from the firmware within " + std::to_string(options_.reply_timeout_ms) +
                                " ms");
   };
-  pollfds_.resize(wires_.size() + 1);
+  uint8_t buf[512];
   while (!got_done_) {
-    pollfds_[0] = {fd_, POLLIN, 0};
-    for (std::size_t i = 0; i < wires_.size(); ++i) pollfds_[i + 1] = {wires_[i]->link().fd(), POLLIN, 0};
-    const int ready = ::poll(pollfds_.data(), pollfds_.size(), kPollSliceMs);
-    if (ready > 0 && (pollfds_[0].revents & (POLLIN | POLLHUP | POLLERR)) != 0) {
-      if (!read_clock()) throw std::runtime_error("lockstep: the firmware closed the clock channel while the rig waited for Done");
+    const ssize_t n = ::recv(fd_, buf, sizeof buf, 0);
+    if (n > 0) {
+      rx_.push(icam::ByteView(buf, static_cast<std::size_t>(n)));
       if (got_quit_) throw std::runtime_error("lockstep: the firmware quit while the rig waited for Done");
+      continue;
     }
-    if (got_done_) break;
+    if (n == 0) throw std::runtime_error("lockstep: the firmware closed the clock channel while the rig waited for Done");
+    if (errno == EINTR) continue;
+    if (errno != EAGAIN && errno != EWOULDBLOCK)
+      throw std::runtime_error(std::string("lockstep: reading the clock channel: ") + std::strerror(errno));
     for (std::size_t i = 0; i < wires_.size(); ++i)
-      if (ready > 0 && (pollfds_[i + 1].revents & POLLIN) != 0)
-        received_[i] += wires_[i]->read_from_board(tick_start_s, SIZE_MAX);
+      while (const std::size_t got = wires_[i]->read_from_board(tick_start_s, SIZE_MAX)) received_[i] += got;
     check_deadline();
   }
   if (done_.t_us != t_us) throw std::runtime_error("lockstep: the firmware answered for another time");

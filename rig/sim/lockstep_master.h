@@ -4,8 +4,6 @@
 // with the firmware's own counts; it reads the ptys until it has that many from each, so a
 // tick is complete however the kernel chunked the bytes. Same seed, same bytes.
 #pragma once
-#include <poll.h>
-
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -21,7 +19,8 @@ struct LockstepOptions {
 
 class LockstepMaster final : private icam::lockstep::Handler {
  public:
-  // fd: the rig's end of the clock channel (a socketpair). wires: in the order of `kinds`.
+  // fd: the rig's end of the clock channel (a socketpair; made blocking with a receive
+  // time-out). wires: in the order of `kinds`.
   LockstepMaster(int fd, std::vector<Wire*> wires, std::vector<icam::lockstep::PortKind> kinds,
                  LockstepOptions options = {});
 
@@ -43,10 +42,7 @@ class LockstepMaster final : private icam::lockstep::Handler {
   // Reads the clock channel and the wires until pred() or the time-out.
   template <typename Pred>
   void wait(Pred pred, const char* what, double tick_start_s);
-  // Reads what the clock channel holds into rx_. False when the firmware closed it.
-  bool read_clock();
-
-  // ms: one poll's sleep while waiting (the reply time-out is checked between them)
+  // ms: one sleep while waiting for the firmware (the reply time-out is checked between them)
   static constexpr int kPollSliceMs = 20;
 
   int fd_;
@@ -60,7 +56,6 @@ class LockstepMaster final : private icam::lockstep::Handler {
   bool got_quit_ = false;
   icam::lockstep::Done done_{};
   std::vector<uint64_t> received_;  // bytes read from each wire so far
-  std::vector<pollfd> pollfds_;      // the clock channel, then the wires
   uint64_t ticks_ = 0;
 };
 

@@ -342,8 +342,7 @@ void Mission::start_firmware() {
   int sv[2];
   if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0)
     throw std::runtime_error("cannot create the lockstep clock channel");
-  clock_fd_ = sv[0];
-  fcntl(clock_fd_, F_SETFL, fcntl(clock_fd_, F_GETFL) | O_NONBLOCK);
+  clock_fd_ = sv[0];  // LockstepMaster makes it blocking, with a receive time-out
   const auto exe = options_.icam_host.empty() ? default_icam_host() : options_.icam_host;
   if (!std::filesystem::exists(exe))
     throw std::runtime_error("the firmware host build is not at " + exe.string() + " (build it, or pass --icam-host)");

@@ -28,7 +28,7 @@ constexpr int kExitOk = 0;
 constexpr int kExitUsage = 2;
 constexpr int kExitFault = 3;
 constexpr int kLockstepWaitMs = 10000;  // ms: the rig's bytes must arrive within this
-constexpr int kClockPollMs = 200;       // ms: one sleep waiting for the rig (then g_stop is checked)
+constexpr int kClockPollMs = 200;       // ms: one sleep waiting for the rig on a non-blocking clock fd
 constexpr int kPortPollMs = 50;         // ms: one sleep waiting for the rig's bytes on the ports
 
 volatile sig_atomic_t g_stop = 0;
@@ -200,26 +200,21 @@ class LockstepPeer final : public icam::lockstep::Handler {
   bool next() {
     got_ = false;
     uint8_t buf[256];
-    // Sleep first: the rig answers a Done after a tick of its own, so a read straight away
-    // would only be told EAGAIN (a system call per tick for nothing).
-    bool readable = false;
+    // The clock channel is blocking: one read per message sleeps until the rig's RunUntil
+    // (a poll then a read would be two system calls per tick). A signal interrupts it
+    // (EINTR: the handlers are installed without SA_RESTART) so g_stop is seen.
     while (!got_) {
       if (g_stop) return false;
-      if (!readable) {
-        pollfd p{fd_, POLLIN, 0};
-        readable = ::poll(&p, 1, kClockPollMs) > 0;
-        continue;
-      }
       const ssize_t n = ::read(fd_, buf, sizeof buf);
       if (n > 0) {
         rx_.push(icam::ByteView(buf, static_cast<size_t>(n)));
-        // A short read took all the socket held: sleep again rather than read EAGAIN.
-        readable = static_cast<size_t>(n) == sizeof buf;
         continue;
       }
       if (n < 0 && errno == EINTR) continue;
       if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) {
-        readable = false;
+        // A non-blocking fd after all (inherited so): sleep in poll instead.
+        pollfd p{fd_, POLLIN, 0};
+        ::poll(&p, 1, kClockPollMs);
         continue;
       }
       return false;
@@ -395,7 +390,7 @@ int main(int argc, char** argv) {
   if (run_nav && !open_port(&g_vehicle, o.vehicle, o.vehicle_baud, "vehicle")) return kExitFault;
   if (!(run_slam && run_nav) && !open_port(&g_boardlink, o.boardlink, o.boardlink_baud, "board link"))
     return kExitFault;
-  if (o.lockstep_fd >= 0) fcntl(o.lockstep_fd, F_SETFL, fcntl(o.lockstep_fd, F_GETFL) | O_NONBLOCK);
+  if (o.lockstep_fd >= 0) fcntl(o.lockstep_fd, F_SETFL, fcntl(o.lockstep_fd, F_GETFL) & ~O_NONBLOCK);
 
   static icam::apps::SlamBoardParams slam_params;
   slam_params.laser.model = o.model;
