@@ -87,7 +87,7 @@ const ParamEntry kParams[] = {
     ICAM_SLAM_F(split_threshold_m), ICAM_SLAM_F(merge_threshold_m), ICAM_SLAM_N(line_min_points),
     ICAM_SLAM_F(line_min_length_m), ICAM_SLAM_F(max_speed_mps), ICAM_SLAM_F(match_margin_m),
     ICAM_SLAM_F(unmeasured_growth_mps), ICAM_SLAM_F(max_search_m), ICAM_SLAM_F(match_min_overlap_m),
-    ICAM_SLAM_F(mode_window_m), ICAM_SLAM_F(min_support_m), ICAM_SLAM_F(velocity_gain),
+    ICAM_SLAM_F(mode_window_m), ICAM_SLAM_F(min_support_m), ICAM_SLAM_F(min_support_unambiguous_m), ICAM_SLAM_F(velocity_gain),
     ICAM_SLAM_F(map_merge_offset_m), ICAM_SLAM_F(map_merge_gap_m), ICAM_SLAM_F(max_beam_offset_error_m),
     ICAM_SLAM_DEG("breakpoint_incidence_deg", breakpoint_incidence_rad), ICAM_SLAM_DEG("min_incidence_deg", min_incidence_rad),
     ICAM_SLAM_F(end_weight_m), ICAM_SLAM_F(motion_prior_error_per_m),

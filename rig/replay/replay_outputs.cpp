@@ -157,6 +157,7 @@ Json replay_report_json(const ReplayRun& run) {
                       {"match_margin_m", o.slam.match_margin_m},
                       {"max_search_m", o.slam.max_search_m},
                       {"min_support_m", o.slam.min_support_m},
+                      {"min_support_unambiguous_m", o.slam.min_support_unambiguous_m},
                       {"line_min_length_m", o.slam.line_min_length_m},
                       {"line_min_points", o.slam.line_min_points},
                       {"map_merge_gap_m", o.slam.map_merge_gap_m},

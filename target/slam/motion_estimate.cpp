@@ -14,6 +14,7 @@ struct Window {
   float support_m = 0.0f;  // each new line counted once
   float offset_weight_m = 0.0f;  // of weight_m, from line offsets (not wall ends)
   uint16_t lines = 0;
+  uint16_t candidates = 0;  // candidates inside the window
 };
 
 // Candidates within half_width of centre. They are grouped by new line (generated in line
@@ -25,6 +26,7 @@ Window window_at(const Candidates& c, float centre, float half_width) {
   float last_line_weight = 0.0f;
   for (const Candidate& k : c) {
     if (fabsf(k.position_m - centre) > half_width) continue;
+    ++w.candidates;
     w.weight_m += k.weight_m;
     if (!k.wall_end) w.offset_weight_m += k.weight_m;
     sum += k.weight_m * k.position_m;
@@ -119,7 +121,16 @@ AxisEstimate estimate_axis(const AxisQuery& q, const OrthoLines& lines, const Ma
   w = window_at(scratch, w.mean_m, half);
   est.support_m = w.support_m;
   est.matched_lines = w.lines;
-  if (w.support_m >= params.min_support_m && w.weight_m > 0.0f) {
+  // min_support_m guards against a short line choosing between rival positions (along a
+  // corridor of doors a short piece of wall fits several places). When every candidate of
+  // the axis agrees there is no choice to get wrong, and a short wall that passed the
+  // orthogonal fit is as precise a measurement as a long one: the only wall across a
+  // corridor within reach at take-off may be a corner piece at the edge of the field of view.
+  est.unambiguous = w.candidates == scratch.size();
+  const float needed_m = est.unambiguous && params.min_support_unambiguous_m < params.min_support_m
+                             ? params.min_support_unambiguous_m
+                             : params.min_support_m;
+  if (w.support_m >= needed_m && w.weight_m > 0.0f) {
     est.constrained = true;
     est.position_m = w.mean_m;
     est.ends_only = !(w.offset_weight_m > 0.0f);

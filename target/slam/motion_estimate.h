@@ -8,9 +8,10 @@
 // match uses every map line, the oldest included: when the vehicle comes back to a place
 // mapped long ago, those lines pull the pose back (loop closing). An axis whose winning
 // support is below min_support_m is not measured: it keeps its prediction, so a long
-// featureless corridor does not turn noise into motion along it. Lines along the axis add
-// candidates where their real wall ends (wall_ends.h) match the map's: in a corridor the
-// ends of its side walls are what measures the position along it.
+// featureless corridor does not turn noise into motion along it; when all candidates agree
+// (no rival position within the bound) min_support_unambiguous_m suffices. Lines along the
+// axis add candidates where their real wall ends (wall_ends.h) match the map's: in a
+// corridor the ends of its side walls are what measures the position along it.
 #pragma once
 #include <stdint.h>
 
@@ -31,6 +32,9 @@ struct AxisEstimate {
   // good to the beam spacing, too coarse to difference into a velocity.
   bool ends_only = false;
   uint16_t matched_lines = 0;  // new lines agreeing with the winner
+  // Every candidate of the axis lies in the winner's window (no rival position within the
+  // bound): measured from min_support_unambiguous_m on instead of min_support_m.
+  bool unambiguous = false;
   bool candidates_full = false;  // more candidates than kMaxCandidates (the rest ignored)
 };
 

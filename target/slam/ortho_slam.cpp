@@ -14,6 +14,14 @@ float clamp_speed(float v_mps, float max_mps) {
   if (v_mps < -max_mps) return -max_mps;
   return v_mps;
 }
+// The velocity one step shows on an axis: the step's move, or, for an axis measured again
+// after unmeasured_s without a measurement, the move since it was last measured over that
+// whole time.
+float observed_velocity(float next_m, float last_m, float measured_m, bool constrained,
+                        float unmeasured_s, float dt_s) {
+  if (constrained && unmeasured_s > 0.0f) return (next_m - measured_m) / (unmeasured_s + dt_s);
+  return (next_m - last_m) / dt_s;
+}
 // Stands in for a scan that cannot be used.
 constexpr Scan kEmptyScan{};
 }  // namespace
@@ -28,6 +36,8 @@ void OrthoSlam::reset(Pose2 start) {
   has_last_ = false;
   unmeasured_x_s_ = 0.0f;
   unmeasured_y_s_ = 0.0f;
+  measured_x_m_ = start.x_m;
+  measured_y_m_ = start.y_m;
   map_.clear();
 }
 
@@ -126,13 +136,22 @@ StepResult OrthoSlam::run_step(const Scan& scan, float yaw_rad, uint32_t now_ms,
     // A fix by wall ends alone moves the pose but does not teach the velocity.
     // With a prior an unmeasured axis moved by the prior, which teaches it too (a later
     // step without a prior goes on from there).
+    // An axis measured again after a stretch of prediction learns the mean velocity since
+    // its last measurement: the step's jump is the prediction's error gathered over the
+    // whole stretch, and taken as one step's motion it would become a velocity of several
+    // tenths of a m/s (a 0.17 m correction after 6 s became 0.74 m/s in the office
+    // mission), which the constant-velocity prediction then flies on.
     if ((ex.constrained && !ex.ends_only) || (use_prior && !ex.constrained)) {
-      vx_mps_ = clamp_speed(vx_mps_ + g * ((next.x_m - pose_.x_m) / dt_s - vx_mps_), vmax);
+      vx_mps_ = clamp_speed(vx_mps_ + g * (observed_velocity(next.x_m, pose_.x_m, measured_x_m_, ex.constrained,
+                                                             unmeasured_x_s_, dt_s) - vx_mps_), vmax);
     }
     if ((ey.constrained && !ey.ends_only) || (use_prior && !ey.constrained)) {
-      vy_mps_ = clamp_speed(vy_mps_ + g * ((next.y_m - pose_.y_m) / dt_s - vy_mps_), vmax);
+      vy_mps_ = clamp_speed(vy_mps_ + g * (observed_velocity(next.y_m, pose_.y_m, measured_y_m_, ey.constrained,
+                                                             unmeasured_y_s_, dt_s) - vy_mps_), vmax);
     }
   }
+  if (ex.constrained) measured_x_m_ = next.x_m;
+  if (ey.constrained) measured_y_m_ = next.y_m;
   unmeasured_x_s_ = ex.constrained ? 0.0f : unmeasured_x_s_ + dt_s;
   unmeasured_y_s_ = ey.constrained ? 0.0f : unmeasured_y_s_ + dt_s;
   pose_ = next;

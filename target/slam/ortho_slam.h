@@ -114,6 +114,10 @@ class OrthoSlam {
   // Time each axis has gone without a measurement [s] (widens its search bound).
   float unmeasured_x_s_ = 0.0f;
   float unmeasured_y_s_ = 0.0f;
+  // Where each axis was last measured (or the start): an axis measured again after a
+  // stretch without measurement learns its velocity from the whole stretch, not one step.
+  float measured_x_m_ = 0.0f;
+  float measured_y_m_ = 0.0f;
 
   ScanPoints points_;  // over the caller's buffer
   Clusters clusters_;

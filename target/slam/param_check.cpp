@@ -42,6 +42,7 @@ ParamIssue check(const SlamParams& p) {
   ICAM_RETURN_IF_BAD(check_range(p.match_min_overlap_m, -1.0f, 1.0f, "slam.match_min_overlap_m"));
   ICAM_RETURN_IF_BAD(check_range(p.mode_window_m, 0.01f, 0.2f, "slam.mode_window_m"));
   ICAM_RETURN_IF_BAD(check_range(p.min_support_m, 0.1f, 5.0f, "slam.min_support_m"));
+  ICAM_RETURN_IF_BAD(check_range(p.min_support_unambiguous_m, 0.1f, 5.0f, "slam.min_support_unambiguous_m"));
   ICAM_RETURN_IF_BAD(check_range(p.end_weight_m, 0.0f, 5.0f, "slam.end_weight_m"));
   ICAM_RETURN_IF_BAD(check_range(p.end_offset_tolerance_m, 0.02f, 0.5f, "slam.end_offset_tolerance_m"));
   ICAM_RETURN_IF_BAD(check_range(p.end_max_bearing_gap_rad, deg_to_rad(0.1f), deg_to_rad(10.0f),

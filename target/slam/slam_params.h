@@ -37,7 +37,11 @@ struct SlamParams {
   // faced head-on is measured along the beams, so the far end of a corridor still fixes the
   // position along it: with 12 m here, exp2's take-off (no wall across the corridor within
   // 12 m) left x unmeasured and the map 2.7 m off; with 25 m the end wall 22 m away is used.
-  float max_range_used_m = 25.0f;
+  // 30 m is the UTM-30LX's whole reach (its detection limit): a cut below it only throws away
+  // walls faced head-on, which are precise at any range (the oblique far ones are dropped by
+  // max_beam_offset_error_m). The office's end wall is 30 m from the start: with 25 m it
+  // entered the map only 5 m into the corridor, at a position estimate already dead-reckoned.
+  float max_range_used_m = 30.0f;
 
 
   // --- 3. clustering ---
@@ -104,6 +108,14 @@ struct SlamParams {
   // An axis is measured only when the winning displacement is supported by at least this
   // length of new lines [m], 0.1 .. 5; otherwise it keeps its prediction.
   float min_support_m = 0.60f;
+  // ... but only this much when every candidate of the axis agrees with the winner (a single
+  // position within the bound, so no rival a short line could be matched to by mistake)
+  // [m], 0.1 .. 5 (at min_support_m or above: no exception). The office mission's take-off:
+  // the only wall across the corridor in view is a 0.34-0.50 m piece of the end wall behind,
+  // cut by the field of view; below 0.6 m the position along the corridor went unmeasured
+  // while the vehicle accelerated, and every wall mapped after that was 1.7 m off (0.3:
+  // office map mean error 1.52 -> 0.026 m with the other two changes of that commit).
+  float min_support_unambiguous_m = 0.30f;
   // Wall ends measure the position along a wall: where a scan line ends at a real end of
   // the wall (a corner, or an edge with the background farther behind it) and the map line
   // of that wall has a real end there too, the difference is a candidate for the axis along
