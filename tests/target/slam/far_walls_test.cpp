@@ -71,6 +71,25 @@ TEST(SlamFarWalls, TheFarEndWallFacedHeadOnIsALine) {
   EXPECT_FALSE(has_line(f.ortho, Axis::kY, 22.0f, 0.05f));
 }
 
+TEST(SlamFarWalls, AWallAtTheLasersWholeReachIsUsed) {
+  // The office mission's end wall is 30 m from the start: once the vehicle has moved 0.5 m
+  // it is 29.5 m ahead, inside the UTM-30LX's 30 m, and the default takes it (1 deg values
+  // 0.51 m apart, about 8 across the 4 m corridor).
+  World w;
+  w.add(-2.0, -2.0, 29.5, -2.0);
+  w.add(-2.0, 2.0, 29.5, 2.0);
+  w.add(29.5, -2.0, 29.5, 2.0);
+  Stages s;
+  run_stages(w, 0.0, 0.0, SlamParams{}, s);
+  EXPECT_TRUE(has_line(s.ortho, Axis::kY, 29.5f, 0.05f)) << "the end wall 29.5 m ahead";
+  // Cut at 25 m (the earlier default), the wall is not seen at all.
+  SlamParams cut;
+  cut.max_range_used_m = 25.0f;
+  Stages c;
+  run_stages(w, 0.0, 0.0, cut, c);
+  EXPECT_FALSE(has_line(c.ortho, Axis::kY, 29.5f, 0.5f));
+}
+
 TEST(SlamFarWalls, AFarObliqueWallIsDroppedTheSameWallNearIsKept) {
   // A 3 m wall at y = 5, x = 5 .. 8: from the origin it is 7 to 9.4 m away at 32 to 45 deg,
   // so a 1 deg value may sit 0.11 m across it: dropped. From (6.5, 2) it is 3 m away: kept.

@@ -81,7 +81,9 @@ TEST(SlamMotion, NoLineOfThatAxisKeepsThePrediction) {
 }
 
 TEST(SlamMotion, WeakSupportIsNotAMeasurement) {
-  const MapLine map[] = {map_line(Axis::kX, 2.0f, -5, 5)};
+  // Two parallel map lines 0.3 m apart (a wall and a shelf in front of it): the short line
+  // fits either, 0.1 or 0.4 m from the prediction, and 0.3 m of support cannot choose.
+  const MapLine map[] = {map_line(Axis::kX, 2.0f, -5, 5), map_line(Axis::kX, 2.3f, -5, 5)};
   OrthoLines lines;
   ASSERT_TRUE(lines.push_back(scan_line(Axis::kX, 1.9f, 0.0f, 0.3f)));  // 0.3 m < min_support_m
   AxisQuery q;
@@ -89,10 +91,37 @@ TEST(SlamMotion, WeakSupportIsNotAMeasurement) {
   q.predicted_across_m = 0.0f;
   q.bound_m = 0.4f;
   Candidates scratch;
-  const AxisEstimate e = estimate_axis(q, lines, map, 1, SlamParams{}, scratch);
+  const AxisEstimate e = estimate_axis(q, lines, map, 2, SlamParams{}, scratch);
   EXPECT_FALSE(e.constrained);
+  EXPECT_FALSE(e.unambiguous);
   EXPECT_EQ(e.position_m, 0.0f);
+  EXPECT_EQ(e.candidates, 2);
+}
+
+TEST(SlamMotion, AShortLineWithoutARivalIsAMeasurement) {
+  // The same 0.3 m line with the wall alone in the bound: a single possible position, so
+  // min_support_unambiguous_m (0.3 m) suffices. The shelf 1 m away is beyond the bound.
+  const MapLine map[] = {map_line(Axis::kX, 2.0f, -5, 5), map_line(Axis::kX, 3.0f, -5, 5)};
+  OrthoLines lines;
+  ASSERT_TRUE(lines.push_back(scan_line(Axis::kX, 1.9f, 0.0f, 0.3f)));
+  AxisQuery q;
+  q.line_axis = Axis::kX;
+  q.predicted_across_m = 0.0f;
+  q.bound_m = 0.4f;
+  Candidates scratch;
+  const AxisEstimate e = estimate_axis(q, lines, map, 2, SlamParams{}, scratch);
+  EXPECT_TRUE(e.constrained);
+  EXPECT_TRUE(e.unambiguous);
+  EXPECT_NEAR(e.position_m, 0.1f, 1e-5);
   EXPECT_EQ(e.candidates, 1);
+  // Shorter than min_support_unambiguous_m it is not.
+  OrthoLines shorter;
+  ASSERT_TRUE(shorter.push_back(scan_line(Axis::kX, 1.9f, 0.0f, 0.25f)));
+  EXPECT_FALSE(estimate_axis(q, shorter, map, 2, SlamParams{}, scratch).constrained);
+  // With the exception switched off (at min_support_m) neither is.
+  SlamParams strict;
+  strict.min_support_unambiguous_m = strict.min_support_m;
+  EXPECT_FALSE(estimate_axis(q, lines, map, 2, strict, scratch).constrained);
 }
 
 // A room with a few features; the SLAM maps it from one pose, then sees it from a pose

@@ -191,14 +191,22 @@ TEST(SlamWallEnds, TheOpeningsEdgesMeasureThePositionAlongTheCorridor) {
   const double err = fly_corridor(p, 0.0, 0.3, 170, &measured);
   EXPECT_TRUE(measured);
   EXPECT_LT(std::fabs(err), 0.05) << "x error with wall ends " << err;
-  // Without them, x goes unmeasured while the vehicle gets going (the end wall's sliver in
-  // view is below min_support_m), and the distance lost then (about 0.3 m) stays in every
-  // line mapped afterwards.
+  // Without them, and with short lines held to min_support_m even when unambiguous, x goes
+  // unmeasured while the vehicle gets going (the end wall's sliver in view is below
+  // min_support_m), and the distance lost then (about 0.3 m) stays in every line mapped
+  // afterwards.
   SlamParams no_ends = p;
   no_ends.end_weight_m = 0.0f;
+  no_ends.min_support_unambiguous_m = no_ends.min_support_m;
   const double err_without = fly_corridor(no_ends, 0.0, 0.3, 170, &measured);
   EXPECT_FALSE(measured);
   EXPECT_GT(std::fabs(err_without), 0.2) << "x error without wall ends " << err_without;
+  // The default takes the sliver as a measurement while it is the only candidate (the
+  // office mission's take-off, motion_estimate.h): most of that loss is not incurred.
+  SlamParams sliver = p;
+  sliver.end_weight_m = 0.0f;
+  const double err_sliver = fly_corridor(sliver, 0.0, 0.3, 170, &measured);
+  EXPECT_LT(std::fabs(err_sliver), 0.1) << "x error without wall ends, sliver measured " << err_sliver;
 }
 
 }  // namespace
