@@ -155,6 +155,11 @@ ReplayOptions real_log_options() {
   o.slam.max_range_used_m = 12.0f;
   o.slam.max_beam_offset_error_m = 1.0f;
   o.slam.min_incidence_rad = 0.0f;
+  // The board's unambiguous short-line exception (min_support_unambiguous_m, for the UAV's
+  // take-off in a corridor) is left out: with lines of 0.5 m and up it only lets 0.5-0.6 m
+  // lines measure, which on ACES (measured 2026-12-13) moved 1.157 -> 1.284 m without
+  // odometry (median 0.234 -> 0.227 m) and 0.108 -> 0.102 m with.
+  o.slam.min_support_unambiguous_m = o.slam.min_support_m;
   // A wheeled robot stops and turns on the spot: the constant-velocity prediction carries it
   // on through every stop (ACES with odometry heading: 1.48 m -> 0.43 m with zero motion).
   o.slam.prediction = icam::slam::Prediction::kZeroMotion;

@@ -31,7 +31,9 @@ endforeach()
 # Every optional part of the scenario format at once (pilot takeover, gust, noise, overrides,
 # faults on each wire): the mission only has to survive.
 icam_mission(room_pilot_faults room_pilot_faults)
-# office and hall are flown by hand for now (`benchrig run fixtures/scenarios/office.yaml`):
-# office completes but fails its map criteria (its doorways: the estimate drifts along the
-# corridor of doors), hall (URG-04LX, 4 m) hits a wall; see the missions issue's notes. They
-# join this list when they pass, rather than sit here failing every CI run.
+# The office floor: a 4 m corridor with rooms behind 4 m openings and 1.5 m doors (542 s of
+# flight; its own criteria).
+icam_mission(office office)
+# hall is flown by hand for now (`benchrig run fixtures/scenarios/hall.yaml`): hall (URG-04LX,
+# 4 m) hits a wall; see the missions issue's notes. It joins this list when it passes, rather
+# than sit here failing every CI run.
