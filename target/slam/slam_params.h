@@ -113,8 +113,9 @@ struct SlamParams {
   // [m], 0.1 .. 5 (at min_support_m or above: no exception). The office mission's take-off:
   // the only wall across the corridor in view is a 0.34-0.50 m piece of the end wall behind,
   // cut by the field of view; below 0.6 m the position along the corridor went unmeasured
-  // while the vehicle accelerated, and every wall mapped after that was 1.7 m off (0.3:
-  // office map mean error 1.52 -> 0.026 m with the other two changes of that commit).
+  // while the vehicle accelerated, and every wall mapped after that was 1.7 m off. 0.3 m
+  // keeps a margin below that piece and stays above line_min_length_m (together with the
+  // 30 m reach: office map mean error 1.52 -> 0.026 m; neither alone passes).
   float min_support_unambiguous_m = 0.30f;
   // Wall ends measure the position along a wall: where a scan line ends at a real end of
   // the wall (a corner, or an edge with the background farther behind it) and the map line
@@ -125,9 +126,13 @@ struct SlamParams {
   // what fixes the position along it. Off by default, measured (tests/target/slam
   // wall_ends_test, missions): at 0.6 the synthetic loops improve (SICK 180 deg 8 m: map
   // mean error 0.015 m, max 0.081 m) and a corridor's take-off drift falls from 0.32 to
-  // 0.02 m, exp1 and ACES are unchanged, but the office mission's doorways make the
-  // estimate run away (36 m), and the board's 1 deg beams (MD cluster 4) are too coarse for
-  // ends beyond about 3 m (end_max_spacing_m), so exp2's take-off is not helped.
+  // 0.02 m, exp1 and ACES are unchanged; the board's 1 deg beams (MD cluster 4) are too
+  // coarse for ends beyond about 3 m (end_max_spacing_m), so exp2's take-off is not helped.
+  // The office mission ran away with ends on (36 m once; 0.60 m map mean with jumps of 3 m
+  // on the way back at the far-wall defaults): the jumps came from the velocity taught by
+  // a correction after a measurement gap (now the mean over the gap, ortho_slam.cpp), not
+  // from the ends; with that fixed the office flies the same with ends on or off (map mean
+  // 0.026 m, max 0.043 m). Still off: not re-measured on the loops and real logs since.
   float end_weight_m = 0.0f;
   // A scan line and a map line are the same wall for an end match when their offsets
   // (the scan line placed by the predicted pose) differ by less than this [m], 0.02 .. 0.5.
