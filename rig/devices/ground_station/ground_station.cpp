@@ -170,4 +170,11 @@ void GroundStation::on_checksum(const tl::MapChecksum& m) {
   checks_.push_back(c);
 }
 
+std::string fault_name(std::size_t index) {
+  // One name table: protocol/telemetry's (the README's names); an index beyond it is a newer
+  // board's counter, named by its number rather than dropped.
+  const char* name = index < tl::kFaultCount ? tl::fault_name(static_cast<tl::Fault>(index)) : nullptr;
+  return name != nullptr ? name : "fault_" + std::to_string(index);
+}
+
 }  // namespace rig::devices::ground_station

@@ -31,6 +31,10 @@ function(icam_fault_mission name)
   set_tests_properties(faults.${name} PROPERTIES LABELS "faults;mission" TIMEOUT ${F_TIMEOUT})
 endfunction()
 set(fw faults.firmware_fault_counters.2)  # the SLAM board's FaultCounters
+# The fault table's tool (scripts/fault_table) on hand-made run folders.
+add_test(NAME faults.fault_table
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/fault_table_test.py ${PROJECT_SOURCE_DIR}/scripts/fault_table)
+set_tests_properties(faults.fault_table PROPERTIES LABELS "faults;rig")
 # exp1 with 1e-3 byte errors on every wire: the SCIP client repairs damaged data lines
 # (max_repaired_lines) instead of dropping the block, and a damaged block is not a stall.
 icam_fault_mission(faults_exp1_byte_errors EXPECT "${fw}.laser_repaired_scans>=50")
@@ -55,22 +59,29 @@ icam_fault_mission(faults_room_stamp_jump TIMEOUT 120
   EXPECT "faults.hokuyo.stamp_jumps_sent==2" "${fw}.laser_stamp_jumps>=2")
 icam_fault_mission(faults_room_reboot_scip11 TIMEOUT 120 RECOVER_MAX_S 2
   EXPECT "faults.entries.reboot.scip11_replies>=1" "${fw}.laser_timeouts>=1")
-icam_fault_mission(faults_room_baro_stuck TIMEOUT 120)
-icam_fault_mission(faults_room_baro_noise TIMEOUT 120)
+# The nav board's VehicleHealth (target/apps/vehicle_health.h), through the board link's
+# NavFaults into the SLAM board's FaultCounters: a frozen barometer is one episode (the
+# altitude loop holds its trim meanwhile); 0.1 m of barometer noise is not a freeze.
+icam_fault_mission(faults_room_baro_stuck TIMEOUT 120 EXPECT "${fw}.baro_stuck==1")
+icam_fault_mission(faults_room_baro_noise TIMEOUT 120 EXPECT "${fw}.baro_stuck==0")
 icam_fault_mission(faults_room_yaw_jump TIMEOUT 120 EXPECT "${fw}.vehicle_yaw_jumps==1")
 # 80 deg: the SLAM board gates the IMU yaw change (max_vehicle_yaw_rate_rps), so the jump
 # does not steer the heading histogram's 90 deg ambiguity.
 icam_fault_mission(faults_room_yaw_jump_large TIMEOUT 120 EXPECT "${fw}.vehicle_yaw_jumps==1")
-icam_fault_mission(faults_room_battery_sag TIMEOUT 120)
-icam_fault_mission(faults_room_pilot_take_over TIMEOUT 120)
-# Shipped but out of CI, because the firmware does not survive them (fly them by hand with
-# `benchrig run fixtures/scenarios/NAME.yaml`; each file's header says what happens):
-# - faults_room_stuck_ranges_long (40 stuck scans, ~8 s): the SLAM board sees the copies
-#   (ScanHealth), flags the pose invalid and the nav board hovers at once, so there is no
-#   collision any more; but hover is zero tilt, not a brake: the vehicle coasts 1.6 m in the
-#   8 s blind, and the SLAM does not find that offset when the scans return (map mean error
-#   0.33 m, mission not complete). Needs a braking safe state (open loop from the last
-#   velocity) or a SLAM relocalisation after a gap.
+# 0.75 V low: reported (battery_low), the lap goes on; 2 V low: critical, the nav board ends
+# the mission and holds (the scenario passes when the mission is not complete).
+icam_fault_mission(faults_room_battery_sag TIMEOUT 120 EXPECT "${fw}.battery_low==1" "${fw}.battery_critical==0")
+icam_fault_mission(faults_room_battery_critical TIMEOUT 120
+  EXPECT "${fw}.battery_critical==1" "${fw}.battery_low>=1")
+# One take-over of 1 s (5 control periods in manual: 1.0 s, in 0.1 s units).
+icam_fault_mission(faults_room_pilot_take_over TIMEOUT 120
+  EXPECT "${fw}.pilot_take_overs==1" "${fw}.pilot_manual_ds>=9" "${fw}.pilot_manual_ds<=12")
+# 40 stuck scans (~8 s blind on the first leg): the SLAM board flags the pose invalid, the nav
+# board brakes against the velocity it had (target/apps/blind_brake.h: 0.3 m/s below 0.05 m/s
+# in 1.4 s, 0.42 m travelled blind instead of 1.6 m coasting at zero tilt), hovers, and the
+# SLAM finds the offset when the scans return; the lap completes.
+icam_fault_mission(faults_room_stuck_ranges_long TIMEOUT 120
+  EXPECT "faults.entries.stuck_ranges.injected==40" "${fw}.laser_frozen_scans==40")
 
 # The pty integration once under AddressSanitizer and UndefinedBehaviorSanitizer: a second
 # build of benchrig and icam-host only (build_sanitized.cmake, in build/sanitized), then
