@@ -47,6 +47,7 @@ const Entry kEntries[] = {
     slam_f("slam.match_min_overlap_m", &S::match_min_overlap_m),
     slam_f("slam.mode_window_m", &S::mode_window_m),
     slam_f("slam.min_support_m", &S::min_support_m),
+    slam_f("slam.min_support_unambiguous_m", &S::min_support_unambiguous_m),
     slam_f("slam.velocity_gain", &S::velocity_gain),
     slam_f("slam.map_merge_offset_m", &S::map_merge_offset_m),
     slam_f("slam.map_merge_gap_m", &S::map_merge_gap_m),
