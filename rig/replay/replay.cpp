@@ -96,6 +96,8 @@ const ParamEntry kParams[] = {
     ICAM_HEAD_DEG("max_yaw_change_deg", max_yaw_change_rad), ICAM_HEAD_DEG("track_window_deg", track_window_rad),
     ICAM_HEAD_DEG("refine_half_width_deg", refine_half_width_rad),
     ICAM_HEAD_DEG("run_max_deviation_deg", run_max_deviation_rad),
+    ICAM_HEAD_DEG("rotation_search_deg", rotation_search_rad), ICAM_HEAD_F(rotation_min_weight),
+    ICAM_HEAD_F(rotation_min_quality),
 };
 #undef ICAM_SLAM_F
 #undef ICAM_SLAM_N
@@ -113,12 +115,22 @@ void set_param(ReplayOptions& o, const std::string& name, double value) {
     o.heading_rate_decay = value;
     return;
   }
+  if (name == "track_rotation") {
+    o.track_rotation = value != 0.0;
+    return;
+  }
+  if (name == "heading_rate_horizon_s") {
+    o.heading_rate_horizon_s = value;
+    return;
+  }
   if (name == "map_period_s") {
     o.map_period_s = value;
     return;
   }
   if (name == "prediction") {
-    o.slam.prediction = value == 0.0 ? icam::slam::Prediction::kZeroMotion : icam::slam::Prediction::kConstantVelocity;
+    o.slam.prediction = value == 0.0   ? icam::slam::Prediction::kZeroMotion
+                        : value == 2.0 ? icam::slam::Prediction::kConstantBodyVelocity
+                                       : icam::slam::Prediction::kConstantVelocity;
     return;
   }
   for (const ParamEntry& e : kParams) {
@@ -133,7 +145,7 @@ void set_param(ReplayOptions& o, const std::string& name, double value) {
 }
 
 std::vector<std::string> param_names() {
-  std::vector<std::string> out{"prediction", "heading_rate_gain", "heading_rate_decay", "map_period_s"};
+  std::vector<std::string> out{"prediction", "heading_rate_gain", "heading_rate_decay", "map_period_s", "track_rotation", "heading_rate_horizon_s"};
   for (const ParamEntry& e : kParams) out.push_back(e.name);
   return out;
 }
@@ -161,6 +173,11 @@ ReplayOptions real_log_options() {
   // The heading's constant-rate prediction (ACES without odometry: rot 5.6 -> 3.7 deg).
   o.heading_rate_gain = 0.3;
   o.heading_rate_decay = 0.8;
+  // The turn between scans from their own directions (target/heading scan_rotation.h) and a
+  // rate prediction that does not run away over gaps in the data (README, "Heading"): ACES
+  // without odometry 1.157 -> 0.695 m, rot 3.70 -> 1.37 deg, no 90-degree slips left.
+  o.track_rotation = true;
+  o.heading_rate_horizon_s = 1.5;
   return o;
 }
 
@@ -184,7 +201,11 @@ ReplayResult replay_offline(const CarmenLog& log, const ReplayOptions& o) {
 
   // Heap: the firmware objects are sized for the board's static RAM (tens of kB each).
   auto initial = std::make_unique<icam::heading::StandaloneHeadingEstimator<>>(o.initial_heading);
-  auto heading = std::make_unique<icam::heading::StandaloneHeadingEstimator<>>(o.heading);
+  // The scans' own turn stands in for odometry and is not used with it (ACES with odometry:
+  // 0.108 m without it, 0.291 m with it: the odometry's yaw change is the better prediction).
+  icam::heading::HeadingParams heading_params = o.heading;
+  heading_params.track_rotation = o.track_rotation && !o.use_odometry;
+  auto heading = std::make_unique<icam::heading::StandaloneHeadingEstimator<>>(heading_params);
   auto slam = std::make_unique<icam::slam::StandaloneOrthoSlam<>>(o.slam);
   ScanBuffer buf;
 
@@ -223,7 +244,9 @@ ReplayResult replay_offline(const CarmenLog& log, const ReplayOptions& o) {
       const double dyaw = wrap_pi(m.odom.theta_rad - log.scans[i - 1].odom.theta_rad);
       h = heading->update(buf.scan, yaw_before + static_cast<float>(dyaw));
     } else if (o.heading_rate_gain > 0.0) {
-      h = heading->update(buf.scan, yaw_before + static_cast<float>(yaw_rate_radps * dt_s));
+      // The learnt rate says little about a gap in the data (ACES: 3 s in a turn).
+      const double horizon_s = std::min(dt_s, o.heading_rate_horizon_s);
+      h = heading->update(buf.scan, yaw_before + static_cast<float>(yaw_rate_radps * horizon_s));
     } else {
       h = heading->update(buf.scan);
     }

@@ -21,6 +21,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -57,6 +58,15 @@ struct ReplayOptions {
   double heading_rate_gain = 0.0;
   // The learnt rate decays by this factor per scan without a valid heading, 0 .. 1.
   double heading_rate_decay = 1.0;
+  // The learnt rate is extrapolated over at most this much of the time since the last scan
+  // [s], 0 .. inf: over a gap in the data (ACES: 3 s in the middle of a turn) a rate from
+  // the scans before it predicts a turn far larger than the robot made, and the heading
+  // locks onto the wrong quarter.
+  double heading_rate_horizon_s = std::numeric_limits<double>::infinity();
+  // Without odometry: the turn since the previous scan from the two scans' surface
+  // directions (HeadingParams::track_rotation, target/heading scan_rotation.h) refines the
+  // prediction. Never with use_odometry (its yaw change is the better prediction).
+  bool track_rotation = false;
   // The map is updated when at least this much log time has passed since its last update
   // [s], 0 .. 5 (0: every scan). The paper's SLAM board: 1 Hz.
   double map_period_s = 1.0;

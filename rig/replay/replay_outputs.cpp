@@ -161,8 +161,12 @@ Json replay_report_json(const ReplayRun& run) {
                       {"line_min_points", o.slam.line_min_points},
                       {"map_merge_gap_m", o.slam.map_merge_gap_m},
                       {"map_merge_offset_m", o.slam.map_merge_offset_m},
-                      {"prediction", o.slam.prediction == icam::slam::Prediction::kZeroMotion ? "zero motion" : "constant velocity"},
+                      {"prediction", o.slam.prediction == icam::slam::Prediction::kZeroMotion            ? "zero motion"
+                                    : o.slam.prediction == icam::slam::Prediction::kConstantBodyVelocity ? "constant body velocity"
+                                                                                                           : "constant velocity"},
                       {"heading_rate_gain", o.use_odometry ? 0.0 : o.heading_rate_gain},
+                      {"heading_rate_horizon_s", o.heading_rate_horizon_s},
+                      {"track_rotation", o.track_rotation && !o.use_odometry},
                       {"heading_rate_decay", o.heading_rate_decay},
                       {"heading_min_quality", o.heading.min_quality},
                       {"heading_max_yaw_change_deg", o.heading.max_yaw_change_rad * kDegPerRad},

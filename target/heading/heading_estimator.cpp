@@ -27,12 +27,13 @@ HeadingEstimator::HeadingEstimator(HeadingScratch scratch, const HeadingParams& 
 void HeadingEstimator::reset(float initial_yaw_rad) {
   yaw_rad_ = initial_yaw_rad;
   histogram_.clear();
+  rotation_.clear();
 }
 
 HeadingResult HeadingEstimator::update(const icam::slam::Scan& scan, float predicted_yaw_rad) {
+  const float previous_yaw_rad = yaw_rad_;
   if (isfinite(predicted_yaw_rad)) yaw_rad_ = predicted_yaw_rad;
   HeadingResult result;
-  result.yaw_rad = yaw_rad_;
 
   // Body-frame points of the valid values, in beam order.
   points_.clear();
@@ -55,14 +56,29 @@ HeadingResult HeadingEstimator::update(const icam::slam::Scan& scan, float predi
   // A wall at direction alpha in the body frame lies at alpha + yaw in the world, where
   // walls point at multiples of 90 degrees: each direction votes for yaw = -alpha (mod 90).
   histogram_.clear();
+  rotation_.begin_scan();
   const uint16_t n = static_cast<uint16_t>(points_.size());
   for (uint16_t i = 0; i < n; ++i) {
     const SurfaceDirection d = local_surface_direction(points_.data(), n, i, params_);
     directions_[i] = d.valid ? quantise_direction(d.angle_rad) : kNoDirection;
     if (!d.valid) continue;
     histogram_.add(-d.angle_rad, d.weight);
+    if (params_.track_rotation) rotation_.add(d.angle_rad, d.weight);
     ++result.directions;
   }
+
+  // The turn since the previous scan, searched around the predicted one, refines the
+  // prediction (any surface correlates, so it also holds where no wall is measured below).
+  if (params_.track_rotation) {
+    const ScanRotation turn = rotation_.measure(yaw_rad_ - previous_yaw_rad, params_);
+    result.rotation_valid = turn.valid;
+    result.rotation_quality = turn.quality;
+    if (turn.valid) {
+      result.rotation_rad = turn.rotation_rad;
+      yaw_rad_ = previous_yaw_rad + turn.rotation_rad;
+    }
+  }
+  result.yaw_rad = yaw_rad_;
 
   // The peak near the prediction first, then anywhere within reach.
   const float previous_folded = wrap_positive(yaw_rad_, kHalfPi);

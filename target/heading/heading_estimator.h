@@ -10,6 +10,7 @@
 
 #include "target/heading/folded_histogram.h"
 #include "target/heading/heading_params.h"
+#include "target/heading/scan_rotation.h"
 #include "target/slam/point2.h"
 #include "target/slam/scan.h"
 #include "target/slam/scan_points.h"
@@ -31,6 +32,12 @@ struct HeadingResult {
   uint16_t directions = 0;       // points whose local surface direction was counted
   uint16_t wall_runs = 0;        // runs of points fitted for the final refinement
   bool scan_truncated = false;   // the scan had more values than the scratch's capacity
+  // With params.track_rotation: the turn since the previous scan measured from the two
+  // scans' directions (scan_rotation.h), added to the prediction; invalid: the caller's
+  // prediction was used as it was.
+  bool rotation_valid = false;
+  float rotation_rad = 0.0f;
+  float rotation_quality = 0.0f;
 };
 
 // The caller's buffers for one scan, used only inside update() (free for other use between
@@ -64,7 +71,8 @@ class HeadingEstimator {
   // Continuity from a prediction (the previous heading plus a gyro's or the quadrotor's
   // own yaw change): the solution nearest predicted_yaw_rad is taken, so turns faster than
   // max_yaw_change_rad per scan are followed. Without a valid measurement the prediction
-  // is kept.
+  // is kept. With params.track_rotation the measured turn since the previous scan, searched
+  // around the predicted turn, refines the prediction first.
   HeadingResult update(const icam::slam::Scan& scan, float predicted_yaw_rad);
 
   float yaw_rad() const { return yaw_rad_; }
@@ -76,6 +84,7 @@ class HeadingEstimator {
   HeadingParams params_;
   float yaw_rad_ = 0.0f;
   FoldedHistogram histogram_;
+  ScanRotationTracker rotation_;
   icam::slam::ScanPoints points_;  // over the caller's buffer
   // Local surface direction of each point (wall_runs.h), kept for the refinement; the
   // caller's buffer, points_.capacity() entries.

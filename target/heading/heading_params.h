@@ -9,6 +9,8 @@ namespace icam::heading {
 
 // Largest number of histogram bins over the 90 degrees of the folded histogram (0.25 deg bins).
 constexpr uint16_t kMaxHistogramBins = 360;
+// Bins of the scan-to-scan rotation histogram over 180 degrees (1 degree each; scan_rotation.h).
+constexpr uint16_t kRotationBins = 180;
 
 struct HeadingParams {
   // --- local surface direction (one per scan point) ---
@@ -72,6 +74,22 @@ struct HeadingParams {
   // On real logs (ACES, MIT CSAIL) weak peaks below 0.3 are mostly clutter or slanted
   // walls, and accepting them costs far more than keeping the prediction.
   float min_quality = 0.30f;
+
+  // --- scan-to-scan rotation (scan_rotation.h) ---
+  // The turn since the previous scan, from correlating the two scans' direction histograms
+  // (any surface, not only orthogonal walls), is added to the prediction before the folded
+  // histogram is read. Off by default: on the UAV the vehicle's own yaw change is the
+  // prediction (target/apps); rig/replay turns it on for the wheeled robots' real logs,
+  // which turn on the spot where the folded histogram sees no wall (ACES: 60 degrees
+  // without a measurement, then the next one locks onto the wrong quarter).
+  bool track_rotation = false;
+  // The rotation is searched within this of the caller's predicted turn [rad], 5 .. 89 deg.
+  float rotation_search_rad = icam::slam::deg_to_rad(45.0f);
+  // Each of the two scans needs at least this much direction weight [m^3] (the folded
+  // histogram's unit), 0.1 .. 20.
+  float rotation_min_weight = 2.0f;
+  // Normalised correlation at the peak below this is not a rotation, 0 .. 1.
+  float rotation_min_quality = 0.5f;
 };
 
 }  // namespace icam::heading

@@ -35,6 +35,9 @@ ParamIssue check(const HeadingParams& p) {
   ICAM_RETURN_IF_BAD(check_range(p.track_window_rad, deg_to_rad(2.0f), deg_to_rad(45.0f), "heading.track_window_rad"));
   ICAM_RETURN_IF_BAD(check_range(p.min_support, 0.1f, 5.0f, "heading.min_support"));
   ICAM_RETURN_IF_BAD(check_range(p.min_quality, 0.0f, 1.0f, "heading.min_quality"));
+  ICAM_RETURN_IF_BAD(check_range(p.rotation_search_rad, deg_to_rad(5.0f), deg_to_rad(89.0f), "heading.rotation_search_rad"));
+  ICAM_RETURN_IF_BAD(check_range(p.rotation_min_weight, 0.1f, 20.0f, "heading.rotation_min_weight"));
+  ICAM_RETURN_IF_BAD(check_range(p.rotation_min_quality, 0.0f, 1.0f, "heading.rotation_min_quality"));
   // The second refinement pass must be narrower than the first.
   if (p.run_inlier_rad > p.run_max_deviation_rad) return {ParamError::kInconsistent, "heading.run_inlier_rad"};
   return {};

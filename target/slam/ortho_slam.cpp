@@ -87,7 +87,17 @@ StepResult OrthoSlam::run_step(const Scan& scan, float yaw_rad, uint32_t now_ms,
   if (use_prior) {
     predicted.x_m += prior->dx_m;
     predicted.y_m += prior->dy_m;
-  } else if (params_.prediction == Prediction::kConstantVelocity) {
+  } else if (params_.prediction == Prediction::kConstantVelocity ||
+             params_.prediction == Prediction::kConstantBodyVelocity) {
+    if (params_.prediction == Prediction::kConstantBodyVelocity && yaw_ok && !first_step) {
+      // The velocity turns with the vehicle (and is stored turned: the measured axes then
+      // correct it in the new direction).
+      const float turn_rad = yaw_rad - pose_.yaw_rad;
+      const float c = cosf(turn_rad), s = sinf(turn_rad);
+      const float vx = c * vx_mps_ - s * vy_mps_;
+      vy_mps_ = s * vx_mps_ + c * vy_mps_;
+      vx_mps_ = vx;
+    }
     predicted.x_m += vx_mps_ * dt_s;
     predicted.y_m += vy_mps_ * dt_s;
   }
