@@ -119,6 +119,46 @@ void set_param(ReplayOptions& o, const std::string& name, double value) {
     o.track_rotation = value != 0.0;
     return;
   }
+  if (name == "scan_odometry") {
+    o.scan_odometry = value != 0.0;
+    return;
+  }
+  if (name == "scan_odometry.min_quality") {
+    o.scan_translation.min_quality = static_cast<float>(value);
+    return;
+  }
+  if (name == "scan_odometry.max_speed_mps") {
+    o.scan_translation.max_speed_mps = static_cast<float>(value);
+    return;
+  }
+  if (name == "scan_odometry.peak_flank_m") {
+    o.scan_translation.peak_flank_m = static_cast<float>(value);
+    return;
+  }
+  if (name == "scan_odometry.min_points") {
+    o.scan_translation.min_points = static_cast<uint16_t>(std::clamp(value, 0.0, 65535.0));
+    return;
+  }
+  if (name == "scan_odometry.count_isolated") {
+    o.scan_translation.count_isolated = value != 0.0;
+    return;
+  }
+  if (name == "scan_odometry.peak_ratio") {
+    o.scan_translation.peak_ratio = static_cast<float>(value);
+    return;
+  }
+  if (name == "scan_odometry.bin_width_m") {
+    o.scan_translation.bin_width_m = static_cast<float>(value);
+    return;
+  }
+  if (name == "scan_odometry.min_facing_deg") {
+    o.scan_translation.min_facing_rad = static_cast<float>(value * M_PI / 180.0);
+    return;
+  }
+  if (name == "scan_odometry.max_range_m") {
+    o.scan_translation.max_range_m = static_cast<float>(value);
+    return;
+  }
   if (name == "heading_rate_horizon_s") {
     o.heading_rate_horizon_s = value;
     return;
@@ -128,9 +168,7 @@ void set_param(ReplayOptions& o, const std::string& name, double value) {
     return;
   }
   if (name == "prediction") {
-    o.slam.prediction = value == 0.0   ? icam::slam::Prediction::kZeroMotion
-                        : value == 2.0 ? icam::slam::Prediction::kConstantBodyVelocity
-                                       : icam::slam::Prediction::kConstantVelocity;
+    o.slam.prediction = value == 0.0 ? icam::slam::Prediction::kZeroMotion : icam::slam::Prediction::kConstantVelocity;
     return;
   }
   for (const ParamEntry& e : kParams) {
@@ -178,6 +216,10 @@ ReplayOptions real_log_options() {
   // without odometry 1.157 -> 0.695 m, rot 3.70 -> 1.37 deg, no 90-degree slips left.
   o.track_rotation = true;
   o.heading_rate_horizon_s = 1.5;
+  // Laser odometry (target/slam scan_translation.h) as the motion prior where there is no
+  // odometry: the axis a corridor does not measure moves with the scans instead of stopping
+  // (ACES without odometry 0.695 -> 0.463 m, median 0.237 -> 0.056 m).
+  o.scan_odometry = true;
   return o;
 }
 
@@ -207,6 +249,8 @@ ReplayResult replay_offline(const CarmenLog& log, const ReplayOptions& o) {
   heading_params.track_rotation = o.track_rotation && !o.use_odometry;
   auto heading = std::make_unique<icam::heading::StandaloneHeadingEstimator<>>(heading_params);
   auto slam = std::make_unique<icam::slam::StandaloneOrthoSlam<>>(o.slam);
+  auto translation = std::make_unique<icam::slam::StandaloneScanTranslationTracker<>>(o.scan_translation);
+  const bool scan_odometry = o.scan_odometry && !o.use_odometry;
   ScanBuffer buf;
 
   // The start: the first scan whose walls give the building's axes.
@@ -259,6 +303,12 @@ ReplayResult replay_offline(const CarmenLog& log, const ReplayOptions& o) {
     icam::slam::StepResult s;
     if (o.use_odometry && o.odometry_position_prior && i > r.start_scan) {
       const icam::slam::MotionPrior prior = odometry_prior(log.scans[i - 1].odom, m.odom, yaw_before);
+      s = slam->step(buf.scan, h.yaw_rad, buf.scan.stamp_ms, update_map, prior);
+    } else if (scan_odometry) {
+      const icam::slam::ScanTranslation t = translation->measure(buf.scan, h.yaw_rad, buf.scan.stamp_ms);
+      r.scan_odometry_x += t.x.valid ? 1 : 0;
+      r.scan_odometry_y += t.y.valid ? 1 : 0;
+      icam::slam::MotionPrior prior{t.x.move_m, t.y.move_m, t.x.valid, t.y.valid};
       s = slam->step(buf.scan, h.yaw_rad, buf.scan.stamp_ms, update_map, prior);
     } else {
       s = slam->step(buf.scan, h.yaw_rad, buf.scan.stamp_ms, update_map);

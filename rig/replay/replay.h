@@ -30,6 +30,7 @@
 #include "rig/replay/se2.h"
 #include "target/heading/heading_params.h"
 #include "target/slam/map_line.h"
+#include "target/slam/scan_translation.h"
 #include "target/slam/slam_params.h"
 
 namespace rig::replay {
@@ -67,6 +68,11 @@ struct ReplayOptions {
   // directions (HeadingParams::track_rotation, target/heading scan_rotation.h) refines the
   // prediction. Never with use_odometry (its yaw change is the better prediction).
   bool track_rotation = false;
+  // Without odometry: the displacement since the previous scan from the two scans
+  // (target/slam scan_translation.h, laser odometry) is OrthoSlam::step's motion prior on
+  // each axis it measures.
+  bool scan_odometry = false;
+  icam::slam::ScanTranslationParams scan_translation;
   // The map is updated when at least this much log time has passed since its last update
   // [s], 0 .. 5 (0: every scan). The paper's SLAM board: 1 Hz.
   double map_period_s = 1.0;
@@ -120,6 +126,8 @@ struct ReplayResult {
   bool map_full = false;
   std::size_t beams = 0;
   std::size_t beams_no_return = 0;  // at or beyond no_return_m, or below min_range_m
+  std::size_t scan_odometry_x = 0;  // scans whose displacement along x the scans measured
+  std::size_t scan_odometry_y = 0;
   std::size_t scans_truncated = 0;  // more beams than the firmware's capacity (the rest dropped)
   double run_time_s = 0.0;          // wall clock of the SLAM loop
   double step_us_max = 0.0;

@@ -9,5 +9,6 @@ icam_firmware_library(icam_target_slam
   motion_estimate.cpp
   line_map.cpp
   ortho_slam.cpp
+  scan_translation.cpp
   param_check.cpp)
 target_link_libraries(icam_target_slam PUBLIC icam_protocol_common icam_target_control)

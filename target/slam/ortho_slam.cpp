@@ -76,51 +76,44 @@ StepResult OrthoSlam::run_step(const Scan& scan, float yaw_rad, uint32_t now_ms,
   r.scratch_full = pre.truncated || cl.full || sm.full || sm.stack_exhausted;
 
   // 6. Prediction, then one measurement per axis against the whole map. With a motion
-  // prior the prediction is the prior on both axes and the search is centred on it (the
-  // prior's own error bounds it); without one it is the internal prediction and the search
-  // is centred on the last pose (the vehicle's speed bounds it).
-  const bool prior_finite = prior != nullptr && isfinite(prior->dx_m) && isfinite(prior->dy_m);
-  const bool use_prior = prior_finite && !first_step;
+  // prior the prediction is the prior on each axis it measured and the search there is
+  // centred on it (the prior's own error bounds it); elsewhere it is the internal prediction
+  // and the search is centred on the last pose (the vehicle's speed bounds it).
+  const bool prior_finite = prior != nullptr && (!prior->x_valid || isfinite(prior->dx_m)) &&
+                            (!prior->y_valid || isfinite(prior->dy_m));
+  const bool use_prior = prior_finite && !first_step && (prior->x_valid || prior->y_valid);
+  // Per axis: the prior where it measured that axis, the internal prediction elsewhere.
+  const bool prior_x = use_prior && prior->x_valid;
+  const bool prior_y = use_prior && prior->y_valid;
   r.prior_used = use_prior;
   r.prior_rejected = prior != nullptr && !prior_finite;
   Pose2 predicted = pose_;
-  if (use_prior) {
-    predicted.x_m += prior->dx_m;
-    predicted.y_m += prior->dy_m;
-  } else if (params_.prediction == Prediction::kConstantVelocity ||
-             params_.prediction == Prediction::kConstantBodyVelocity) {
-    if (params_.prediction == Prediction::kConstantBodyVelocity && yaw_ok && !first_step) {
-      // The velocity turns with the vehicle (and is stored turned: the measured axes then
-      // correct it in the new direction).
-      const float turn_rad = yaw_rad - pose_.yaw_rad;
-      const float c = cosf(turn_rad), s = sinf(turn_rad);
-      const float vx = c * vx_mps_ - s * vy_mps_;
-      vy_mps_ = s * vx_mps_ + c * vy_mps_;
-      vx_mps_ = vx;
-    }
+  if (params_.prediction == Prediction::kConstantVelocity) {
     predicted.x_m += vx_mps_ * dt_s;
     predicted.y_m += vy_mps_ * dt_s;
   }
-  auto axis_bound = [&](float unmeasured_s, float prior_move_m) {
-    const float own_m = use_prior ? params_.motion_prior_error_per_m * fabsf(prior_move_m)
-                                  : params_.max_speed_mps * dt_s;
+  if (prior_x) predicted.x_m = pose_.x_m + prior->dx_m;
+  if (prior_y) predicted.y_m = pose_.y_m + prior->dy_m;
+  auto axis_bound = [&](float unmeasured_s, bool with_prior, float prior_move_m) {
+    const float own_m = with_prior ? params_.motion_prior_error_per_m * fabsf(prior_move_m)
+                                   : params_.max_speed_mps * dt_s;
     const float b = own_m + params_.match_margin_m + params_.unmeasured_growth_mps * (unmeasured_s + dt_s);
     return b > params_.max_search_m ? params_.max_search_m : b;
   };
 
   AxisQuery qy;  // lines parallel to x measure y
   qy.line_axis = Axis::kX;
-  qy.last_across_m = use_prior ? predicted.y_m : pose_.y_m;
+  qy.last_across_m = prior_y ? predicted.y_m : pose_.y_m;
   qy.predicted_across_m = predicted.y_m;
   qy.predicted_along_m = predicted.x_m;
-  qy.bound_m = axis_bound(unmeasured_y_s_, use_prior ? prior->dy_m : 0.0f);
+  qy.bound_m = axis_bound(unmeasured_y_s_, prior_y, prior_y ? prior->dy_m : 0.0f);
   const AxisEstimate ey = estimate_axis(qy, ortho_, map_.data(), map_.size(), params_, candidates_);
   AxisQuery qx;  // lines parallel to y measure x
   qx.line_axis = Axis::kY;
-  qx.last_across_m = use_prior ? predicted.x_m : pose_.x_m;
+  qx.last_across_m = prior_x ? predicted.x_m : pose_.x_m;
   qx.predicted_across_m = predicted.x_m;
   qx.predicted_along_m = predicted.y_m;
-  qx.bound_m = axis_bound(unmeasured_x_s_, use_prior ? prior->dx_m : 0.0f);
+  qx.bound_m = axis_bound(unmeasured_x_s_, prior_x, prior_x ? prior->dx_m : 0.0f);
   const AxisEstimate ex = estimate_axis(qx, ortho_, map_.data(), map_.size(), params_, candidates_);
   r.scratch_full = r.scratch_full || ex.candidates_full || ey.candidates_full;
 
@@ -136,10 +129,10 @@ StepResult OrthoSlam::run_step(const Scan& scan, float yaw_rad, uint32_t now_ms,
     // A fix by wall ends alone moves the pose but does not teach the velocity.
     // With a prior an unmeasured axis moved by the prior, which teaches it too (a later
     // step without a prior goes on from there).
-    if ((ex.constrained && !ex.ends_only) || (use_prior && !ex.constrained)) {
+    if ((ex.constrained && !ex.ends_only) || (prior_x && !ex.constrained)) {
       vx_mps_ = clamp_speed(vx_mps_ + g * ((next.x_m - pose_.x_m) / dt_s - vx_mps_), vmax);
     }
-    if ((ey.constrained && !ey.ends_only) || (use_prior && !ey.constrained)) {
+    if ((ey.constrained && !ey.ends_only) || (prior_y && !ey.constrained)) {
       vy_mps_ = clamp_speed(vy_mps_ + g * ((next.y_m - pose_.y_m) / dt_s - vy_mps_), vmax);
     }
   }

@@ -34,6 +34,10 @@ namespace icam::slam {
 struct MotionPrior {
   float dx_m = 0.0f;
   float dy_m = 0.0f;
+  // An axis the other sensor did not measure (scan_translation.h: a corridor with nothing
+  // across it) keeps the internal prediction and search on that axis.
+  bool x_valid = true;
+  bool y_valid = true;
 };
 
 struct StepResult {

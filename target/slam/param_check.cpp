@@ -49,8 +49,7 @@ ParamIssue check(const SlamParams& p) {
   ICAM_RETURN_IF_BAD(check_range(p.end_range_margin_m, 0.0f, 5.0f, "slam.end_range_margin_m"));
   ICAM_RETURN_IF_BAD(check_range(p.end_max_spacing_m, 0.01f, 0.5f, "slam.end_max_spacing_m"));
   ICAM_RETURN_IF_BAD(check_range(p.end_merge_m, 0.02f, 0.5f, "slam.end_merge_m"));
-  if (p.prediction != Prediction::kZeroMotion && p.prediction != Prediction::kConstantVelocity &&
-      p.prediction != Prediction::kConstantBodyVelocity) {
+  if (p.prediction != Prediction::kZeroMotion && p.prediction != Prediction::kConstantVelocity) {
     return {ParamError::kOutOfRange, "slam.prediction"};
   }
   ICAM_RETURN_IF_BAD(check_range(p.motion_prior_error_per_m, 0.0f, 1.0f, "slam.motion_prior_error_per_m"));

@@ -27,11 +27,6 @@ constexpr uint8_t kToleranceSteps = 6;
 enum class Prediction : uint8_t {
   kZeroMotion,        // an axis without a measurement keeps the last position
   kConstantVelocity,  // ... or moves on at the last estimated velocity
-  // ... or at the last estimated velocity turned with the heading since the last step: the
-  // velocity is kept in the vehicle's frame, as for a vehicle that moves where it points (a
-  // wheeled robot; a quadrotor flying forward). A world-frame velocity carries a robot that
-  // turned a corner on along the corridor it left (ACES: 522 m of path for 400 m driven).
-  kConstantBodyVelocity,
 };
 
 struct SlamParams {

@@ -1,0 +1,106 @@
+// The displacement between two consecutive scans from the scans alone (laser odometry), for
+// an axis the map does not measure: in a corridor the walls along it say nothing about the
+// motion along it, but door frames, recesses, furniture and the corridor's far end do, and
+// OrthoSlam's matching uses only long axis-parallel lines. Both scans are turned into the
+// world's orientation by their headings; per world axis, the histogram of the points' positions
+// along it (only points on surfaces that face that axis: the points of a wall running along
+// the axis are spread along it up to where the range or the field of view cuts them, which
+// moves with the vehicle and would pull the answer to zero) is correlated with the previous
+// scan's, within the distance the vehicle can have moved. The peak is refined by a parabola.
+// An axis whose correlation has no clear peak (a featureless corridor, no surfaces across
+// it) is not measured. The result is OrthoSlam::step's MotionPrior, per axis.
+#pragma once
+#include <stdint.h>
+
+#include "target/slam/pose2.h"
+#include "target/slam/scan.h"
+#include "target/slam/scan_points.h"
+#include "target/slam/slam_params.h"
+
+namespace icam::slam {
+
+struct ScanTranslationParams {
+  // Histogram bin width [m], 0.01 .. 0.2 (sub-bin accuracy from the parabola).
+  float bin_width_m = 0.05f;
+  // Points farther from the vehicle than this are not used [m], 1 .. 0.5 * bins * bin width
+  // (the histogram spans +-kTranslationBins / 2 bins).
+  float max_range_m = 12.0f;
+  // Largest displacement searched [m/s of time since the previous scan], 0.1 .. 5, plus
+  // search_margin_m [m], 0 .. 1.
+  float max_speed_mps = 1.0f;
+  float search_margin_m = 0.1f;
+  // A point's surface direction is the chord to its neighbours this many beams away on each
+  // side, 1 .. 5; neighbours farther apart than neighbour_gap_m [m], 0.05 .. 1, break it.
+  uint8_t neighbour_beams = 2;
+  float neighbour_gap_m = 0.3f;
+  // A point counts for an axis when its surface faces it: the surface's direction is at
+  // least this far from the axis [rad], 10 .. 80 deg.
+  float min_facing_rad = deg_to_rad(45.0f);
+  // Whether isolated points (no neighbours on the same surface: clutter, or a wall seen at
+  // a grazing angle, whose points lie at fixed bearings and so move with the vehicle) count
+  // for both axes.
+  bool count_isolated = true;
+  // Each scan needs at least this many counted points for an axis, 3 .. 500.
+  uint16_t min_points = 20;
+  // Normalised correlation at the peak below this is not a measurement, 0 .. 1.
+  float min_quality = 0.4f;
+  // The peak must stand out: the correlation this far from it [m], 0.05 .. 1, on both sides
+  // (within the search), must be below peak_ratio of the peak's, 0 .. 1.
+  float peak_flank_m = 0.25f;
+  float peak_ratio = 0.8f;
+};
+
+// Bins of one axis's histogram (12 m either side at 5 cm).
+constexpr uint16_t kTranslationBins = 480;
+
+struct AxisTranslation {
+  bool valid = false;
+  float move_m = 0.0f;    // displacement of the vehicle along the axis since the previous scan
+  float quality = 0.0f;   // normalised correlation at the peak
+  uint16_t points = 0;    // of the current scan counted for this axis
+};
+
+struct ScanTranslation {
+  AxisTranslation x;
+  AxisTranslation y;
+};
+
+class ScanTranslationTracker {
+ public:
+  ScanTranslationTracker(PointScratch points, const ScanTranslationParams& params = ScanTranslationParams{});
+  // Forgets the previous scan.
+  void reset();
+  // The displacement since the previous scan (none for the first one after reset());
+  // yaw_rad: the scan's heading (world frame), now_ms: its time (bounds the search).
+  ScanTranslation measure(const Scan& scan, float yaw_rad, uint32_t now_ms);
+
+  const ScanTranslationParams& params() const { return params_; }
+
+ private:
+  struct Histogram {
+    float bin[kTranslationBins];
+    uint16_t points;
+  };
+  void fill(const Scan& scan, float yaw_rad);
+  AxisTranslation correlate(const Histogram& now, const Histogram& before, float reach_m) const;
+  float correlation(const Histogram& now, const Histogram& before, int16_t shift) const;
+
+  ScanTranslationParams params_;
+  ScanPoints points_;
+  Histogram now_[2] = {};     // x, y
+  Histogram before_[2] = {};
+  bool has_previous_ = false;
+  uint32_t previous_ms_ = 0;
+};
+
+// A tracker with a points buffer of its own (tests, rig/replay).
+template <uint16_t Capacity = kFullScanPoints>
+class StandaloneScanTranslationTracker : private PointStorage<Capacity>, public ScanTranslationTracker {
+ public:
+  explicit StandaloneScanTranslationTracker(const ScanTranslationParams& params = ScanTranslationParams{})
+      : PointStorage<Capacity>(), ScanTranslationTracker(PointStorage<Capacity>::scratch(), params) {}
+  StandaloneScanTranslationTracker(const StandaloneScanTranslationTracker&) = delete;
+  StandaloneScanTranslationTracker& operator=(const StandaloneScanTranslationTracker&) = delete;
+};
+
+}  // namespace icam::slam
