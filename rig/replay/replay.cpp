@@ -139,6 +139,14 @@ void set_param(ReplayOptions& o, const std::string& name, double value) {
     o.scan_translation.min_points = static_cast<uint16_t>(std::clamp(value, 0.0, 65535.0));
     return;
   }
+  if (name == "scan_odometry.grazing_incidence_deg") {
+    o.scan_translation.grazing_incidence_rad = static_cast<float>(value * M_PI / 180.0);
+    return;
+  }
+  if (name == "scan_odometry.neighbour_points") {
+    o.scan_translation.neighbour_points = static_cast<uint8_t>(std::clamp(value, 1.0, 5.0));
+    return;
+  }
   if (name == "scan_odometry.count_isolated") {
     o.scan_translation.count_isolated = value != 0.0;
     return;

@@ -49,23 +49,27 @@ void ScanTranslationTracker::fill(const Scan& scan, float yaw_rad) {
     h.points = 0;
   }
   const uint16_t n = static_cast<uint16_t>(points_.size());
-  const uint16_t k = params_.neighbour_beams;
+  const uint16_t k = params_.neighbour_points;
   const float sin_facing = sinf(params_.min_facing_rad);
+  // Spacing of neighbouring beams on a surface seen at the grazing incidence, per metre of range.
+  const float grazing_per_m = fabsf(scan.angle_step_rad) / sinf(params_.grazing_incidence_rad);
+  auto same_surface = [&](uint16_t a, uint16_t b) {
+    const Point2& pa = points_[a];
+    const float range_m = hypotf(pa.x_m, pa.y_m);
+    const float per_point_m = params_.neighbour_gap_m > grazing_per_m * range_m ? params_.neighbour_gap_m
+                                                                                 : grazing_per_m * range_m;
+    return distance_m(pa, points_[b]) <= per_point_m * static_cast<float>(k);
+  };
   for (uint16_t i = 0; i < n; ++i) {
     const Point2& p = points_[i];
-    // The chord between the neighbours k points away on each side, when both lie on the
-    // same surface; an isolated point (no such neighbours) has no direction.
-    bool has_direction = i >= k && i + k < n;
-    if (has_direction) {
-      const Point2& a = points_[i - k];
-      const Point2& b = points_[i + k];
-      const float gap = params_.neighbour_gap_m * static_cast<float>(k);
-      has_direction = distance_m(a, p) <= gap && distance_m(p, b) <= gap;
-    }
+    // The chord between the neighbours k points away on each side that lie on the same
+    // surface (the point itself on a side without one); none on either side: isolated.
+    const uint16_t lo = i >= k && same_surface(i, static_cast<uint16_t>(i - k)) ? static_cast<uint16_t>(i - k) : i;
+    const uint16_t hi = i + k < n && same_surface(i, static_cast<uint16_t>(i + k)) ? static_cast<uint16_t>(i + k) : i;
     bool faces_x = params_.count_isolated, faces_y = params_.count_isolated;
-    if (has_direction) {
-      const Point2& a = points_[i - k];
-      const Point2& b = points_[i + k];
+    if (lo != hi) {
+      const Point2& a = points_[lo];
+      const Point2& b = points_[hi];
       const float len = distance_m(a, b);
       faces_x = faces_y = false;
       if (len > 0.0f) {

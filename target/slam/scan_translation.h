@@ -29,10 +29,16 @@ struct ScanTranslationParams {
   // search_margin_m [m], 0 .. 1.
   float max_speed_mps = 1.0f;
   float search_margin_m = 0.1f;
-  // A point's surface direction is the chord to its neighbours this many beams away on each
-  // side, 1 .. 5; neighbours farther apart than neighbour_gap_m [m], 0.05 .. 1, break it.
-  uint8_t neighbour_beams = 2;
+  // A point's surface direction is the chord between its neighbours this many points away
+  // on each side (or the point itself where one side has none: the ends of the view, a
+  // gap), 1 .. 5. A neighbour is on the same surface when it is no farther than
+  // neighbour_gap_m per point [m], 0.05 .. 1, or than a surface seen at grazing_incidence_rad
+  // [rad], 2 .. 30 deg, would put it (far beams land far apart on a wall along the view: its
+  // points lie at fixed bearings and move with the vehicle, so they must be recognised as the
+  // wall they are, not counted as isolated features).
+  uint8_t neighbour_points = 2;
   float neighbour_gap_m = 0.3f;
+  float grazing_incidence_rad = deg_to_rad(30.0f);
   // A point counts for an axis when its surface faces it: the surface's direction is at
   // least this far from the axis [rad], 10 .. 80 deg.
   float min_facing_rad = deg_to_rad(45.0f);

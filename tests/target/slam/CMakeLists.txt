@@ -13,13 +13,13 @@ target_include_directories(icam_test_carmen_log PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(icam_test_carmen_log PUBLIC ZLIB::ZLIB)
 
 icam_test(target_heading_tests
-  SOURCES heading_test.cpp heading_real_log_test.cpp
+  SOURCES heading_test.cpp heading_real_log_test.cpp scan_rotation_test.cpp
   LIBS icam_target_heading icam_test_sim_world icam_test_carmen_log
   LABELS target)
 
 icam_test(target_slam_tests
   SOURCES stages_test.cpp motion_test.cpp line_map_test.cpp loop_test.cpp param_check_test.cpp
-          wall_ends_test.cpp far_walls_test.cpp motion_prior_test.cpp
+          wall_ends_test.cpp far_walls_test.cpp motion_prior_test.cpp scan_translation_test.cpp
   LIBS icam_target_slam icam_target_heading icam_test_sim_world
   LABELS target
   TIMEOUT 300)
