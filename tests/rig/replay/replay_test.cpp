@@ -21,8 +21,13 @@ namespace {
 const std::string kDir = std::string(ICAM_SHARED_DIR) + "/datasets/kuemmerle2009/";
 
 // Measured (README) + margin.
-constexpr double kAcesTransMax_m = 1.25;  // measured 1.157
-constexpr double kAcesRotMax_deg = 4.0;  // measured 3.70
+// Without odometry: the scans' own turn (heading) and move (scan odometry) as the prior.
+constexpr double kAcesTransMax_m = 0.55;  // measured 0.502 (1.157 before both)
+constexpr double kAcesMedianMax_m = 0.065;  // measured 0.054 (0.234)
+constexpr double kAcesRotMax_deg = 1.5;  // measured 1.37 (3.70)
+constexpr double kCsailTransMax_m = 2.2;  // measured 1.993 (2.532)
+constexpr double kCsailMedianMax_m = 0.045;  // measured 0.037 (0.191)
+constexpr double kCsailRotMax_deg = 9.0;  // measured 8.27 (16.62)
 constexpr double kAcesOdoHeadingTransMax_m = 0.47;  // heading prior only: measured 0.429
 constexpr double kAcesOdoRotMax_deg = 0.9;  // measured 0.83 (heading prior, with or without position prior)
 constexpr double kAcesOdoTransMax_m = 0.12;  // heading + position prior: measured 0.108
@@ -46,7 +51,20 @@ TEST(ReplayAces, WithoutOdometryStaysAtOrBelowTheMeasuredError) {
   EXPECT_DOUBLE_EQ(run.score->relations_covered, 1.0);
   ASSERT_TRUE(run.score->trans_error_mean_m);
   EXPECT_LE(*run.score->trans_error_mean_m, kAcesTransMax_m);
+  EXPECT_LE(*run.score->trans_error_median_m, kAcesMedianMax_m);
   EXPECT_LE(*run.score->rot_error_mean_deg, kAcesRotMax_deg);
+  // The scans measured the move on most steps (the rest: the SLAM's own prediction).
+  EXPECT_GT(run.result.scan_odometry_x, run.result.slam_steps * 8 / 10);
+  EXPECT_GT(run.result.scan_odometry_y, run.result.slam_steps * 8 / 10);
+}
+
+TEST(ReplayCsail, WithoutOdometryStaysAtOrBelowTheMeasuredError) {
+  const ReplayRun run = run_replay(kDir + "mit-csail.clf.gz", kDir + "mit-csail.relations", real_log_options(), false);
+  ASSERT_TRUE(run.score && run.score->trans_error_mean_m);
+  EXPECT_DOUBLE_EQ(run.score->relations_covered, 1.0);
+  EXPECT_LE(*run.score->trans_error_mean_m, kCsailTransMax_m);
+  EXPECT_LE(*run.score->trans_error_median_m, kCsailMedianMax_m);
+  EXPECT_LE(*run.score->rot_error_mean_deg, kCsailRotMax_deg);
 }
 
 TEST(ReplayAces, WithOdometryHeadingPriorOnlyStaysAtOrBelowTheMeasuredError) {
@@ -64,7 +82,9 @@ TEST(ReplayAces, WithOdometryPositionPriorStaysAtOrBelowTheMeasuredError) {
   ReplayOptions o = real_log_options();
   o.use_odometry = true;
   ASSERT_TRUE(o.odometry_position_prior);  // what --odometry does
+  ASSERT_TRUE(o.track_rotation && o.scan_odometry);  // ... and with odometry both stand down
   const ReplayRun run = run_replay(kDir + "aces.from-bag.clf.gz", kDir + "aces.relations", o, false);
+  EXPECT_EQ(run.result.scan_odometry_x + run.result.scan_odometry_y, 0u);
   ASSERT_TRUE(run.score && run.score->trans_error_mean_m);
   EXPECT_DOUBLE_EQ(run.score->relations_covered, 1.0);
   EXPECT_LE(*run.score->trans_error_mean_m, kAcesOdoTransMax_m);
