@@ -12,6 +12,8 @@
 #include "rig/cli/exit_codes.h"
 #include "rig/replay/gz_file.h"
 #include "rig/replay/replay_outputs.h"
+#include "target/heading/param_check.h"
+#include "target/slam/param_check.h"
 
 namespace rig::cli {
 namespace {
@@ -93,6 +95,14 @@ Command add_replay_command(CLI::App& app) {
                 rig::replay::set_param(o, p.substr(0, eq), std::stod(p.substr(eq + 1)));
               } catch (const std::exception& e) {
                 std::cerr << "benchrig replay: --param " << p << ": " << e.what() << "\n";
+                return kBadInput;
+              }
+            }
+            // The tables' own range checks, so an override outside them is refused by name.
+            for (const icam::control::ParamIssue issue :
+                 {icam::slam::check(o.slam), icam::heading::check(o.heading), icam::slam::check(o.scan_translation)}) {
+              if (!issue.ok()) {
+                std::cerr << "benchrig replay: parameter " << issue.field << " is out of its range (see its table)\n";
                 return kBadInput;
               }
             }

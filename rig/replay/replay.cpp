@@ -191,7 +191,13 @@ void set_param(ReplayOptions& o, const std::string& name, double value) {
 }
 
 std::vector<std::string> param_names() {
-  std::vector<std::string> out{"prediction", "heading_rate_gain", "heading_rate_decay", "map_period_s", "track_rotation", "heading_rate_horizon_s"};
+  std::vector<std::string> out{"prediction", "heading_rate_gain", "heading_rate_decay", "map_period_s", "track_rotation",
+                                "heading_rate_horizon_s", "scan_odometry", "scan_odometry.min_quality",
+                                "scan_odometry.peak_ratio", "scan_odometry.peak_flank_m", "scan_odometry.bin_width_m",
+                                "scan_odometry.min_facing_deg", "scan_odometry.max_range_m",
+                                "scan_odometry.max_speed_mps", "scan_odometry.min_points",
+                                "scan_odometry.grazing_incidence_deg", "scan_odometry.neighbour_points",
+                                "scan_odometry.count_isolated"};
   for (const ParamEntry& e : kParams) out.push_back(e.name);
   return out;
 }

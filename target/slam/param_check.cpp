@@ -62,4 +62,22 @@ ParamIssue check(const SlamParams& p) {
   return {};
 }
 
+ParamIssue check(const ScanTranslationParams& p) {
+  ICAM_RETURN_IF_BAD(check_range(p.bin_width_m, 0.01f, 0.2f, "scan_translation.bin_width_m"));
+  // The histogram spans kTranslationBins / 2 bins on either side of the vehicle.
+  const float span_m = 0.5f * static_cast<float>(kTranslationBins) * p.bin_width_m;
+  ICAM_RETURN_IF_BAD(check_range(p.max_range_m, 1.0f, span_m, "scan_translation.max_range_m"));
+  ICAM_RETURN_IF_BAD(check_range(p.max_speed_mps, 0.1f, 5.0f, "scan_translation.max_speed_mps"));
+  ICAM_RETURN_IF_BAD(check_range(p.search_margin_m, 0.0f, 1.0f, "scan_translation.search_margin_m"));
+  ICAM_RETURN_IF_BAD(check_range(as_float(p.neighbour_points), 1.0f, 5.0f, "scan_translation.neighbour_points"));
+  ICAM_RETURN_IF_BAD(check_range(p.neighbour_gap_m, 0.05f, 1.0f, "scan_translation.neighbour_gap_m"));
+  ICAM_RETURN_IF_BAD(check_range(p.grazing_incidence_rad, deg_to_rad(2.0f), deg_to_rad(30.0f), "scan_translation.grazing_incidence_rad"));
+  ICAM_RETURN_IF_BAD(check_range(p.min_facing_rad, deg_to_rad(10.0f), deg_to_rad(80.0f), "scan_translation.min_facing_rad"));
+  ICAM_RETURN_IF_BAD(check_range(as_float(p.min_points), 3.0f, 500.0f, "scan_translation.min_points"));
+  ICAM_RETURN_IF_BAD(check_range(p.min_quality, 0.0f, 1.0f, "scan_translation.min_quality"));
+  ICAM_RETURN_IF_BAD(check_range(p.peak_flank_m, 0.05f, 1.0f, "scan_translation.peak_flank_m"));
+  ICAM_RETURN_IF_BAD(check_range(p.peak_ratio, 0.0f, 1.0f, "scan_translation.peak_ratio"));
+  return {};
+}
+
 }  // namespace icam::slam

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "target/control/param_check.h"
+#include "target/slam/scan_translation.h"
 #include "target/slam/slam_params.h"
 
 namespace icam::slam {
@@ -12,5 +13,6 @@ using control::ParamError;
 using control::ParamIssue;
 
 ParamIssue check(const SlamParams& p);
+ParamIssue check(const ScanTranslationParams& p);
 
 }  // namespace icam::slam

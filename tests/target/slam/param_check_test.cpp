@@ -14,6 +14,8 @@ TEST(SlamParamCheck, DefaultsPass) {
   EXPECT_TRUE(slam::check(slam::SlamParams{}).ok()) << slam::check(slam::SlamParams{}).field;
   EXPECT_TRUE(heading::check(heading::HeadingParams{}).ok())
       << heading::check(heading::HeadingParams{}).field;
+  EXPECT_TRUE(slam::check(slam::ScanTranslationParams{}).ok())
+      << slam::check(slam::ScanTranslationParams{}).field;
 }
 
 TEST(SlamParamCheck, BadValuesAreNamed) {
@@ -37,7 +39,15 @@ TEST(SlamParamCheck, BadValuesAreNamed) {
   EXPECT_EQ(slam::check(s).error, slam::ParamError::kOutOfRange);
   EXPECT_EQ(std::string(slam::check(s).field), "slam.motion_prior_error_per_m");
 
+  slam::ScanTranslationParams t;
+  t.max_range_m = 13.0f;  // beyond the histogram's 12 m at 5 cm bins
+  EXPECT_EQ(slam::check(t).error, slam::ParamError::kOutOfRange);
+  EXPECT_EQ(std::string(slam::check(t).field), "scan_translation.max_range_m");
+
   heading::HeadingParams h;
+  h.rotation_search_rad = 3.14159265f / 2.0f;  // the rotation histogram's period is 180 deg
+  EXPECT_EQ(std::string(heading::check(h).field), "heading.rotation_search_rad");
+  h = {};
   h.min_quality = 1.5f;
   EXPECT_EQ(heading::check(h).error, heading::ParamError::kOutOfRange);
   EXPECT_EQ(std::string(heading::check(h).field), "heading.min_quality");
