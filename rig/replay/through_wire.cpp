@@ -35,8 +35,13 @@ constexpr double kCopyShareWarning = 0.5;     // share of sweeps showing the pre
 constexpr int kStopGraceMs = 1000;         // ms: icam-host's SIGTERM-to-SIGKILL grace at the end
 constexpr int kStopGraceOnFaultMs = 300;   // ms: the same after a rig fault (as benchrig run)
 // Offline-only parameters: the board has its own (map_period_ms 1000, the heading prediction
-// from the vehicle's yaw) and no learnt yaw rate.
-const char* const kRigOnlyParams[] = {"heading_rate_gain", "heading_rate_decay", "map_period_s"};
+// from the vehicle's yaw), no learnt yaw rate, no measured turn between scans (its firmware
+// default keeps HeadingParams::track_rotation off) and no scan odometry (scan_odometry.*).
+const char* const kRigOnlyParams[] = {"heading_rate_gain", "heading_rate_decay", "map_period_s",
+                                      "heading_rate_horizon_s", "track_rotation", "scan_odometry",
+                                      "heading.rotation_search_deg", "heading.rotation_min_weight",
+                                      "heading.rotation_min_quality"};
+constexpr const char* kRigOnlyPrefix = "scan_odometry.";
 
 std::string fmt(double v) {
   char b[48];
@@ -45,7 +50,8 @@ std::string fmt(double v) {
 }
 
 bool rig_only(const std::string& name) {
-  return std::find(std::begin(kRigOnlyParams), std::end(kRigOnlyParams), name) != std::end(kRigOnlyParams);
+  return name.rfind(kRigOnlyPrefix, 0) == 0 ||
+         std::find(std::begin(kRigOnlyParams), std::end(kRigOnlyParams), name) != std::end(kRigOnlyParams);
 }
 
 // The odometry heading at replay-clock time t [s]: linear between the scans' odom fields
