@@ -220,6 +220,15 @@ std::vector<std::string> param_names() {
   return out;
 }
 
+bool replay_only_param(const std::string& name) {
+  static const char* const kReplayOnly[] = {"heading_rate_gain", "heading_rate_decay", "map_period_s",
+                                            "heading_rate_horizon_s", "track_rotation", "scan_odometry",
+                                            "heading.rotation_search_deg", "heading.rotation_min_weight",
+                                            "heading.rotation_min_quality"};
+  if (name.rfind("scan_odometry.", 0) == 0) return true;
+  return std::find(std::begin(kReplayOnly), std::end(kReplayOnly), name) != std::end(kReplayOnly);
+}
+
 ReplayOptions real_log_options() {
   ReplayOptions o;
   // Measured on ACES and MIT CSAIL (README, "Tuning"): with the firmware's defaults the map

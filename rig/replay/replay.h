@@ -140,6 +140,11 @@ struct ReplayResult {
 void set_param(ReplayOptions& options, const std::string& name, double value);
 // The names set_param knows.
 std::vector<std::string> param_names();
+// Offline-only parameters, not passed to the board through the wire: the board has its own
+// map period and heading prediction (the vehicle's yaw), no learnt yaw rate, no measured
+// turn between scans (its firmware default keeps HeadingParams::track_rotation off) and no
+// scan odometry.
+bool replay_only_param(const std::string& name);
 
 // The options this replay uses on the real logs by default (README: how they were chosen).
 ReplayOptions real_log_options();

@@ -34,24 +34,10 @@ constexpr double kProgressPeriodS = 1.0;      // s of wall time between progress
 constexpr double kCopyShareWarning = 0.5;     // share of sweeps showing the previous scan worth a warning
 constexpr int kStopGraceMs = 1000;         // ms: icam-host's SIGTERM-to-SIGKILL grace at the end
 constexpr int kStopGraceOnFaultMs = 300;   // ms: the same after a rig fault (as benchrig run)
-// Offline-only parameters: the board has its own (map_period_ms 1000, the heading prediction
-// from the vehicle's yaw), no learnt yaw rate, no measured turn between scans (its firmware
-// default keeps HeadingParams::track_rotation off) and no scan odometry (scan_odometry.*).
-const char* const kRigOnlyParams[] = {"heading_rate_gain", "heading_rate_decay", "map_period_s",
-                                      "heading_rate_horizon_s", "track_rotation", "scan_odometry",
-                                      "heading.rotation_search_deg", "heading.rotation_min_weight",
-                                      "heading.rotation_min_quality"};
-constexpr const char* kRigOnlyPrefix = "scan_odometry.";
-
 std::string fmt(double v) {
   char b[48];
   std::snprintf(b, sizeof b, "%.9g", v);
   return b;
-}
-
-bool rig_only(const std::string& name) {
-  return name.rfind(kRigOnlyPrefix, 0) == 0 ||
-         std::find(std::begin(kRigOnlyParams), std::end(kRigOnlyParams), name) != std::end(kRigOnlyParams);
 }
 
 // The odometry heading at replay-clock time t [s]: linear between the scans' odom fields
@@ -135,7 +121,7 @@ ReplayResult replay_through_wire(const CarmenLog& log, const ReplayOptions& o, c
                                    "--model", w.model};
   // The board gets the replay's SLAM and heading parameters and the start heading.
   for (const std::string& name : param_names()) {
-    if (rig_only(name)) continue;
+    if (replay_only_param(name)) continue;
     args.push_back("--param");
     args.push_back(name + "=" + fmt(get_param(o, name)));
   }

@@ -61,11 +61,19 @@ TEST(HostParams, BadTextIsRefusedAndChangesNothing) {
 TEST(HostParams, EveryReplayParameterOfTheBoardIsAccepted) {
   const rig::replay::ReplayOptions o = rig::replay::real_log_options();
   for (const std::string& name : rig::replay::param_names()) {
-    if (name == "heading_rate_gain" || name == "heading_rate_decay" || name == "map_period_s") continue;  // rig only
+    if (rig::replay::replay_only_param(name)) continue;  // not the board's
     icam::apps::SlamBoardParams p;
     const std::string text = name + "=" + std::to_string(rig::replay::get_param(o, name));
     EXPECT_EQ(apply_param(text.c_str(), &p), ParamError::kNone) << text;
   }
+}
+
+TEST(HostParams, TheReplayOnlyParametersAreTheRigs) {
+  EXPECT_TRUE(rig::replay::replay_only_param("heading_rate_gain"));
+  EXPECT_TRUE(rig::replay::replay_only_param("track_rotation"));
+  EXPECT_TRUE(rig::replay::replay_only_param("scan_odometry.min_quality"));
+  EXPECT_FALSE(rig::replay::replay_only_param("slam.max_range_used_m"));
+  EXPECT_FALSE(rig::replay::replay_only_param("heading.min_quality"));
 }
 
 TEST(HostParams, TheReplayReadsBackWhatItSet) {
