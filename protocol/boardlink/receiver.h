@@ -1,4 +1,5 @@
 // Byte-fed receiver of the board link: frames -> typed messages -> Handler. Both boards use it.
+// The receiver itself is the shared one (protocol/framing/receiver.h); this is the link's part.
 #pragma once
 #include <stddef.h>
 #include <stdint.h>
@@ -6,6 +7,7 @@
 #include "protocol/boardlink/messages.h"
 #include "protocol/framing/decoder.h"
 #include "protocol/framing/encoder.h"
+#include "protocol/framing/receiver.h"
 
 namespace icam::boardlink {
 
@@ -23,24 +25,19 @@ class Handler {
   ~Handler() = default;
 };
 
-class Receiver final : private framing::FrameSink {
- public:
-  explicit Receiver(Handler& handler);
-  void push(uint8_t byte) { decoder_.push(byte, *this); }
-  void push(ByteView bytes) { decoder_.push(bytes, *this); }
-  void line_idle() { decoder_.line_idle(*this); }
-  const framing::DecoderStats& frame_stats() const { return decoder_.stats(); }
-  uint32_t bad_payloads() const { return bad_payloads_; }
-  uint32_t messages() const { return messages_; }
-
- private:
-  void on_frame(const framing::Frame& frame) override;
-  framing::Decoder decoder_;
-  Handler& handler_;
-  uint32_t bad_payloads_ = 0;
-  uint32_t messages_ = 0;
+struct ReceiverLink {
+  using Handler = boardlink::Handler;
+  static framing::DecoderConfig config() { return {kLink, kVersion, kMessages, kMessageCount}; }
+  using Routes = framing::Routes<&Handler::on_heartbeat, &Handler::on_pose, &Handler::on_walls,
+                                 &Handler::on_slam_state, &Handler::on_nav_state,
+                                 &Handler::on_slam_command, &Handler::on_nav_faults>;
 };
+
+using Receiver = framing::Receiver<ReceiverLink>;
 
 inline framing::Encoder make_encoder(uint8_t source) { return framing::Encoder(kLink, kVersion, source); }
 
 }  // namespace icam::boardlink
+
+// Compiled once, in receiver.cpp.
+extern template class icam::framing::Receiver<icam::boardlink::ReceiverLink>;

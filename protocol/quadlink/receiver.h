@@ -1,11 +1,13 @@
 // Byte-fed receiver of the quad link: frames (protocol/framing) -> typed messages -> Handler.
 // Used by both ends: the vehicle (the rig's AR100B twin) and the ICAM's nav board.
+// The receiver itself is the shared one (protocol/framing/receiver.h); this is the link's part.
 #pragma once
 #include <stddef.h>
 #include <stdint.h>
 
 #include "protocol/framing/decoder.h"
 #include "protocol/framing/encoder.h"
+#include "protocol/framing/receiver.h"
 #include "protocol/quadlink/messages.h"
 
 namespace icam::quadlink {
@@ -21,27 +23,18 @@ class Handler {
   ~Handler() = default;
 };
 
-class Receiver final : private framing::FrameSink {
- public:
-  explicit Receiver(Handler& handler);
-
-  void push(uint8_t byte) { decoder_.push(byte, *this); }
-  void push(ByteView bytes) { decoder_.push(bytes, *this); }
-  void line_idle() { decoder_.line_idle(*this); }
-
-  const framing::DecoderStats& frame_stats() const { return decoder_.stats(); }
-  // Good frames whose payload had a field out of range (typed: kBadPayload in the README).
-  uint32_t bad_payloads() const { return bad_payloads_; }
-  uint32_t messages() const { return messages_; }
-
- private:
-  void on_frame(const framing::Frame& frame) override;
-  framing::Decoder decoder_;
-  Handler& handler_;
-  uint32_t bad_payloads_ = 0;
-  uint32_t messages_ = 0;
+struct ReceiverLink {
+  using Handler = quadlink::Handler;
+  static framing::DecoderConfig config() { return {kLink, kVersion, kMessages, kMessageCount}; }
+  using Routes = framing::Routes<&Handler::on_heartbeat, &Handler::on_vehicle_state,
+                                 &Handler::on_vehicle_status, &Handler::on_stick_command>;
 };
+
+using Receiver = framing::Receiver<ReceiverLink>;
 
 inline framing::Encoder make_encoder(uint8_t source) { return framing::Encoder(kLink, kVersion, source); }
 
 }  // namespace icam::quadlink
+
+// Compiled once, in receiver.cpp.
+extern template class icam::framing::Receiver<icam::quadlink::ReceiverLink>;

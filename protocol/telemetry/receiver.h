@@ -1,11 +1,13 @@
 // Byte-fed receiver of the telemetry link: frames -> typed messages -> Handler. The ground
 // station (rig/devices/ground_station) and the boards (for MapResendRequest) use it.
+// The receiver itself is the shared one (protocol/framing/receiver.h); this is the link's part.
 #pragma once
 #include <stddef.h>
 #include <stdint.h>
 
 #include "protocol/framing/decoder.h"
 #include "protocol/framing/encoder.h"
+#include "protocol/framing/receiver.h"
 #include "protocol/telemetry/messages.h"
 
 namespace icam::telemetry {
@@ -30,24 +32,23 @@ class Handler {
   ~Handler() = default;
 };
 
-class Receiver final : private framing::FrameSink {
- public:
-  explicit Receiver(Handler& handler);
-  void push(uint8_t byte) { decoder_.push(byte, *this); }
-  void push(ByteView bytes) { decoder_.push(bytes, *this); }
-  void line_idle() { decoder_.line_idle(*this); }
-  const framing::DecoderStats& frame_stats() const { return decoder_.stats(); }
-  uint32_t bad_payloads() const { return bad_payloads_; }
-  uint32_t messages() const { return messages_; }
-
- private:
-  void on_frame(const framing::Frame& frame) override;
-  framing::Decoder decoder_;
-  Handler& handler_;
-  uint32_t bad_payloads_ = 0;
-  uint32_t messages_ = 0;
+struct ReceiverLink {
+  using Handler = telemetry::Handler;
+  static framing::DecoderConfig config() { return {kLink, kVersion, kMessages, kMessageCount}; }
+  using Routes =
+      framing::Routes<&Handler::on_heartbeat, &Handler::on_pose, &Handler::on_map_line,
+                      &Handler::on_map_line_remove, &Handler::on_map_checksum,
+                      &Handler::on_map_snapshot_begin, &Handler::on_slam_stats,
+                      &Handler::on_controller_state, &Handler::on_mission_status,
+                      &Handler::on_text_event, &Handler::on_fault_counters,
+                      &Handler::on_map_resend_request>;
 };
+
+using Receiver = framing::Receiver<ReceiverLink>;
 
 inline framing::Encoder make_encoder(uint8_t source) { return framing::Encoder(kLink, kVersion, source); }
 
 }  // namespace icam::telemetry
+
+// Compiled once, in receiver.cpp.
+extern template class icam::framing::Receiver<icam::telemetry::ReceiverLink>;
