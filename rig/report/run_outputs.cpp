@@ -52,7 +52,7 @@ void write_run_outputs(const std::filesystem::path& folder, const RunRecord& rec
     for (const WallCoverage& c : scored.map_metrics.recall.walls)
       svg.missed_walls.insert(svg.missed_walls.end(), c.missed.begin(), c.missed.end());
   MapSvgOptions svg_options = options.svg;
-  if (svg_options.caption.empty()) svg_options.caption = metrics_caption(report.metrics);
+  if (svg_options.caption.empty() && options.caption_metrics) svg_options.caption = metrics_caption(report.metrics);
   std::string failures;
   auto attempt = [&](const std::string& name, auto&& write) {
     try {

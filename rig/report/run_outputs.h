@@ -26,7 +26,8 @@ std::vector<std::string> metrics_caption(const RunMetrics& metrics);
 
 struct RunOutputOptions {
   MapSvgOptions svg;  // svg.altitude_m should match the scoring altitude; an empty
-                      // svg.caption is filled with metrics_caption()
+                      // svg.caption is filled with metrics_caption() when caption_metrics
+  bool caption_metrics = true;  // false: a figure without a caption (benchrig's map.svg)
   OccupancyMapOptions grid;
   std::string map_stem = "map";    // map.svg, map.pgm, map.yaml
   bool show_missed_walls = false;  // draw visible-but-unmapped wall parts in red

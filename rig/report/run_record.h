@@ -7,6 +7,7 @@
 // identity start pose (the default).
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "rig/report/map_metrics.h"
@@ -35,14 +36,21 @@ struct ScoredRun {
   std::vector<PathSample> estimate;  // board_estimate placed in the world
   MapMetrics map_metrics;
   PathMetrics path_metrics;
+  // Why the map or the path could not be scored (the ReportInputError's message: a path
+  // running backwards in time, a non-finite value, an option out of range); empty when it
+  // was. A run's outputs are still written, and the part that failed stays unmeasured.
+  std::string map_error;
+  std::string path_error;
 };
 
-// Places the board's output and computes every map and path metric. Throws PathOrderError
-// when a path runs backwards in time.
+// Places the board's output and computes every map and path metric. Bad input does not
+// throw: the map and the path are scored separately, so a board estimate that runs backwards
+// in time (path_error) does not cost the map metrics, and the other way round.
 ScoredRun score_run(const RunRecord& record, const ScoringOptions& options = {});
 
 // Copies the map and path metrics into the report's metrics (the run fills in the rest:
-// collisions, mission_complete, times, SLAM step counts).
+// collisions, mission_complete, times, SLAM step counts). A part with an error is left
+// unmeasured (NaN: null in report.json, failing any criterion on it).
 void set_scored_metrics(RunMetrics& metrics, const ScoredRun& scored);
 
 }  // namespace rig::report

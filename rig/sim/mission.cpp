@@ -26,13 +26,10 @@
 #include "rig/devices/hokuyo/world_range_source.h"
 #include "rig/faults/fault_plan.h"
 #include "rig/physics/ar100b_sim.h"
-#include "rig/report/board_frame.h"
-#include "rig/report/map_csv.h"
-#include "rig/report/map_metrics.h"
-#include "rig/report/map_svg.h"
-#include "rig/report/occupancy_map.h"
-#include "rig/report/path_metrics.h"
+#include "rig/report/errors.h"
 #include "rig/report/report_json.h"
+#include "rig/report/run_outputs.h"
+#include "rig/report/run_record.h"
 #include "rig/scenario/scenario_error.h"
 #include "rig/scenario/scenario_loader.h"
 #include "rig/sim/child_process.h"
@@ -145,6 +142,8 @@ class Mission {
   // Wall clock: the rig runs in real time against a firmware it did not start.
   double run_wall_clock();
   void record_board_progress(double t_s);
+  // The report with what every report.json of this run states: the clock and the criteria.
+  report::Report new_report() const;
   void write_partial_report(double t_s);
   int finish();
   void progress(double t_s, bool final_line);
@@ -581,16 +580,21 @@ void Mission::progress(double t_s, bool final_line) {
   std::fflush(stderr);
 }
 
-void Mission::write_partial_report(double t_s) {
+report::Report Mission::new_report() const {
   report::Report r;
   r.clock = options_.target == Target::kHost ? report::ClockMode::lockstep : report::ClockMode::wall;
+  for (const auto& c : scenario_.pass_criteria)
+    r.criteria.push_back({c.metric, report::parse_compare_op(scenario::to_string(c.op)), c.limit});
+  return r;
+}
+
+void Mission::write_partial_report(double t_s) {
+  report::Report r = new_report();
   r.aborted = true;
   r.abort_reason = "run in progress: this report was written at t = " + fmt(t_s, 1) + " s";
   r.metrics.sim_time_s = t_s;
   r.metrics.slam_steps = slam_steps_;
   r.metrics.collisions = static_cast<int64_t>(physics_->crashes().size());
-  for (const auto& c : scenario_.pass_criteria)
-    r.criteria.push_back({c.metric, report::parse_compare_op(scenario::to_string(c.op)), c.limit});
   report::write_report_json(record_->path("report.json"), r);
 }
 
@@ -665,30 +669,28 @@ int Mission::run() {
 
 int Mission::finish() {
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
-  const report::Pose2 start{scenario_.world.start.x_m, scenario_.world.start.y_m, scenario_.world.start.yaw_rad};
-  std::vector<report::MapLine> board_lines;
+  // What the run leaves to score, in rig/report's terms: the board's map and poses (board
+  // frame, placed by the start pose), the true path and the scans the SLAM used.
+  report::RunRecord rec;
+  rec.plan = floor_plan(scenario_.world);
+  rec.start = {scenario_.world.start.x_m, scenario_.world.start.y_m, scenario_.world.start.yaw_rad};
   for (const auto& [id, l] : ground_->map())
-    board_lines.push_back({id, l.axis == icam::telemetry::Axis::kX ? report::Axis::x : report::Axis::y,
-                           l.offset_mm / 1000.0, l.from_mm / 1000.0, l.to_mm / 1000.0});
-  const auto placed = report::place_lines(board_lines, start);
-  std::vector<report::PathSample> estimate_board;
-  for (const auto& p : ground_->pose_track()) estimate_board.push_back({p.stamp_ms / 1000.0, p.x_m, p.y_m, p.yaw_rad});
-  const auto estimate = report::place_path(estimate_board, start);
-  const auto plan = floor_plan(scenario_.world);
+    rec.board_lines.push_back({id, l.axis == icam::telemetry::Axis::kX ? report::Axis::x : report::Axis::y,
+                               l.offset_mm / 1000.0, l.from_mm / 1000.0, l.to_mm / 1000.0});
+  for (const auto& p : ground_->pose_track()) rec.board_estimate.push_back({p.stamp_ms / 1000.0, p.x_m, p.y_m, p.yaw_rad});
+  rec.true_path = truth_;
+  rec.scans = scans_used_;
+  report::ScoringOptions scoring;
+  scoring.map.altitude_m = scenario_.mission.altitude_m;
+  scoring.map.visibility.laser_range_m = scenario_.laser == scenario::LaserModel::kUtm30lx ? 30.0 : 5.6;
+  const report::ScoredRun scored = report::score_run(rec, scoring);
+  for (const std::string* error : {&scored.map_error, &scored.path_error})
+    if (!error->empty()) record_->event(sim_end_s_, "report_error", {{"reason", *error}});
 
-  report::Report r;
-  r.clock = options_.target == Target::kHost ? report::ClockMode::lockstep : report::ClockMode::wall;
+  report::Report r = new_report();
   r.aborted = aborted_;
   r.abort_reason = abort_reason_;
-  report::MapMetricsOptions map_options;
-  map_options.altitude_m = scenario_.mission.altitude_m;
-  map_options.visibility.laser_range_m = scenario_.laser == scenario::LaserModel::kUtm30lx ? 30.0 : 5.6;
-  try {
-    if (!truth_.empty()) report::set_map_metrics(r.metrics, report::compute_map_metrics(plan, placed, truth_, map_options));
-    if (!truth_.empty() && !estimate.empty()) report::set_path_metrics(r.metrics, report::compute_path_metrics(truth_, estimate));
-  } catch (const std::exception& e) {
-    record_->event(sim_end_s_, "report_error", {{"reason", e.what()}});
-  }
+  report::set_scored_metrics(r.metrics, scored);
   r.metrics.collisions = static_cast<int64_t>(physics_->crashes().size());
   r.metrics.mission_complete = mission_complete_s_.has_value();
   report::set_times(r.metrics, sim_end_s_, wall_s);
@@ -710,9 +712,20 @@ int Mission::finish() {
     r.wires.push_back({"telemetry", telemetry_wire_->stats().bytes_to_board, telemetry_wire_->stats().bytes_from_board,
                        ts.frames_good, ts.crc_errors, ts.errors()});
   }
-  for (const auto& c : scenario_.pass_criteria)
-    r.criteria.push_back({c.metric, report::parse_compare_op(scenario::to_string(c.op)), c.limit});
-  report::write_report_json(record_->path("report.json"), r);
+  // map.svg, map.pgm + map.yaml, map_lines.csv, then report.json; the sections below add to
+  // report.json. A figure or map that cannot be written costs neither the verdict nor them.
+  report::RunOutputOptions outputs;
+  outputs.svg.altitude_m = scenario_.mission.altitude_m;
+  outputs.svg.title = scenario_.name + " (seed " + std::to_string(scenario_.seed) + ")";
+  outputs.caption_metrics = false;  // benchrig's figure has its title only; the numbers are in report.json
+  bool outputs_written = true;
+  try {
+    report::write_run_outputs(record_->dir(), rec, scored, r, outputs);
+  } catch (const report::ReportWriteError& e) {
+    outputs_written = false;
+    record_->event(sim_end_s_, "report_error", {{"reason", e.what()}});
+    std::cerr << "benchrig run: " << e.what() << "\n";
+  }
   if (fault_plan_) {
     // Every injected fault, counted, next to the metrics it may have cost.
     nlohmann::json faults = {{"injected_total", fault_plan_->total_injected()}, {"entries", fault_plan_->summary()}};
@@ -807,19 +820,6 @@ int Mission::finish() {
     record_->event(sim_end_s_, "latency", latency);
   }
 
-  report::MapSvgInput svg;
-  svg.plan = plan;
-  svg.map = placed;
-  svg.true_path = truth_;
-  svg.estimated_path = estimate;
-  svg.scans = scans_used_;
-  svg.start = start;
-  report::MapSvgOptions svg_options;
-  svg_options.altitude_m = scenario_.mission.altitude_m;
-  svg_options.title = scenario_.name + " (seed " + std::to_string(scenario_.seed) + ")";
-  report::write_map_svg(record_->path("map.svg"), svg, svg_options);
-  report::write_map_server_pair(record_->dir(), "map", report::rasterise_lines(placed));
-  report::write_map_lines_csv(record_->path("map_lines.csv"), board_lines, start);
   {
     const auto& gc = ground_->counters();
     record_->event(sim_end_s_, "ground_station",
@@ -850,7 +850,7 @@ int Mission::finish() {
     if (!c.passed) std::printf("  failed: %s = %s (limit %s %s)\n", c.name.c_str(), fmt(c.value).c_str(),
                                report::compare_op_text(c.op), fmt(c.limit).c_str());
   std::printf("  run folder: %s\n  map: %s\n", record_->dir().c_str(), record_->path("map.svg").c_str());
-  if (aborted_) return cli::kRigFault;
+  if (aborted_ || !outputs_written) return cli::kRigFault;
   return passed ? cli::kPassed : cli::kCriteriaNotMet;
 }
 

@@ -3,10 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <utility>
 
 #include "figure_run.h"
 #include "rig/report/board_frame.h"
@@ -62,6 +64,38 @@ TEST(ReportRunRecord, WrongStartPoseShowsUpAsErrorNotAlignedAway) {
   EXPECT_NEAR(s.path_metrics.ate_rms_m, 0.05, 1e-9);
   // y walls (2 x 12 m + 2 x 4 m) move by 5 cm, x walls slide along themselves.
   EXPECT_NEAR(s.map_metrics.map_mean_error_m, 0.05 * 32.0 / test::kRingWallLength_m, 1e-9);
+}
+
+TEST(ReportRunRecord, EstimateRunningBackwardsCostsOnlyThePathMetrics) {
+  RunRecord r = quarter_turn_perfect_run();
+  ASSERT_GE(r.board_estimate.size(), 3u);
+  std::swap(r.board_estimate[1].t_s, r.board_estimate[2].t_s);  // time decreases at sample 2
+  const ScoredRun s = score_run(r);
+  EXPECT_NE(s.path_error.find("estimated path: time decreases at sample 2"), std::string::npos)
+      << s.path_error;
+  EXPECT_EQ(s.map_error, "");
+  EXPECT_DOUBLE_EQ(s.map_metrics.map_precision, 1.0);
+  RunMetrics m;
+  set_scored_metrics(m, s);
+  EXPECT_DOUBLE_EQ(m.map_precision, 1.0);
+  EXPECT_EQ(m.map_lines, static_cast<std::int64_t>(r.board_lines.size()));
+  EXPECT_TRUE(std::isnan(m.ate_rms_m));
+  EXPECT_TRUE(std::isnan(m.heading_rms_deg));
+  EXPECT_TRUE(std::isnan(m.loop_closure_error_m));
+}
+
+TEST(ReportRunRecord, NonFiniteMapLineCostsOnlyTheMapMetrics) {
+  RunRecord r = quarter_turn_perfect_run();
+  r.board_lines.push_back({77, Axis::x, std::nan(""), 0.0, 1.0});
+  const ScoredRun s = score_run(r);
+  EXPECT_NE(s.map_error.find("map line 77"), std::string::npos) << s.map_error;
+  EXPECT_EQ(s.path_error, "");
+  RunMetrics m;
+  set_scored_metrics(m, s);
+  EXPECT_TRUE(std::isnan(m.map_mean_error_m));
+  EXPECT_TRUE(std::isnan(m.map_precision));
+  EXPECT_EQ(m.map_lines, 0);  // unmeasured: the run's default, not a count of a map not scored
+  EXPECT_NEAR(m.ate_rms_m, 0.0, 1e-9);
 }
 
 TEST(ReportRunOutputs, WritesEveryFileAndTheyAgree) {
@@ -152,6 +186,22 @@ TEST(ReportRunOutputs, FigureCarriesTheCaption) {
   EXPECT_NE(svg.find("<g id=\"caption\">"), std::string::npos);
   for (const std::string& line : metrics_caption(report.metrics))
     EXPECT_NE(svg.find(line), std::string::npos) << line;
+}
+
+TEST(ReportRunOutputs, FigureHasNoCaptionWhenNotAskedFor) {
+  const RunRecord record = test::figure_run();
+  const ScoredRun scored = score_run(record);
+  Report report;
+  set_scored_metrics(report.metrics, scored);
+  const fs::path dir = fs::path(ICAM_BINARY_DIR) / "report_no_caption_run";
+  RunOutputOptions o;
+  o.svg.title = "ring corridor (no caption)";
+  o.caption_metrics = false;
+  write_run_outputs(dir, record, scored, report, o);
+  const std::string svg = read(dir / "map.svg");
+  EXPECT_EQ(svg.find("<g id=\"caption\">"), std::string::npos);
+  EXPECT_EQ(svg.find(metrics_caption(report.metrics).front()), std::string::npos);
+  EXPECT_NE(svg.find("ring corridor (no caption)"), std::string::npos);
 }
 
 }  // namespace
