@@ -57,7 +57,7 @@ const ParamEntry kParams[] = {
     ICAM_SLAM_F(split_threshold_m), ICAM_SLAM_F(merge_threshold_m), ICAM_SLAM_N(line_min_points),
     ICAM_SLAM_F(line_min_length_m), ICAM_SLAM_F(max_speed_mps), ICAM_SLAM_F(match_margin_m),
     ICAM_SLAM_F(unmeasured_growth_mps), ICAM_SLAM_F(max_search_m), ICAM_SLAM_F(match_min_overlap_m),
-    ICAM_SLAM_F(mode_window_m), ICAM_SLAM_F(min_support_m), ICAM_SLAM_F(velocity_gain),
+    ICAM_SLAM_F(mode_window_m), ICAM_SLAM_F(min_support_m), ICAM_SLAM_F(min_support_unambiguous_m), ICAM_SLAM_F(velocity_gain),
     ICAM_SLAM_F(map_merge_offset_m), ICAM_SLAM_F(map_merge_gap_m), ICAM_SLAM_F(max_beam_offset_error_m),
     ICAM_SLAM_DEG("breakpoint_incidence_deg", breakpoint_incidence_rad), ICAM_SLAM_DEG("min_incidence_deg", min_incidence_rad),
     ICAM_SLAM_F(end_weight_m), ICAM_SLAM_F(motion_prior_error_per_m),
@@ -66,6 +66,8 @@ const ParamEntry kParams[] = {
     ICAM_HEAD_DEG("max_yaw_change_deg", max_yaw_change_rad), ICAM_HEAD_DEG("track_window_deg", track_window_rad),
     ICAM_HEAD_DEG("refine_half_width_deg", refine_half_width_rad),
     ICAM_HEAD_DEG("run_max_deviation_deg", run_max_deviation_rad),
+    ICAM_HEAD_DEG("rotation_search_deg", rotation_search_rad), ICAM_HEAD_F(rotation_min_weight),
+    ICAM_HEAD_F(rotation_min_quality),
 };
 #undef ICAM_SLAM_F
 #undef ICAM_SLAM_N
@@ -114,6 +116,62 @@ void set_param(ReplayOptions& o, const std::string& name, double value) {
     o.heading_rate_decay = value;
     return;
   }
+  if (name == "track_rotation") {
+    o.track_rotation = value != 0.0;
+    return;
+  }
+  if (name == "scan_odometry") {
+    o.scan_odometry = value != 0.0;
+    return;
+  }
+  if (name == "scan_odometry.min_quality") {
+    o.scan_translation.min_quality = static_cast<float>(value);
+    return;
+  }
+  if (name == "scan_odometry.max_speed_mps") {
+    o.scan_translation.max_speed_mps = static_cast<float>(value);
+    return;
+  }
+  if (name == "scan_odometry.peak_flank_m") {
+    o.scan_translation.peak_flank_m = static_cast<float>(value);
+    return;
+  }
+  if (name == "scan_odometry.min_points") {
+    o.scan_translation.min_points = static_cast<uint16_t>(std::clamp(value, 0.0, 65535.0));
+    return;
+  }
+  if (name == "scan_odometry.grazing_incidence_deg") {
+    o.scan_translation.grazing_incidence_rad = static_cast<float>(value * M_PI / 180.0);
+    return;
+  }
+  if (name == "scan_odometry.neighbour_points") {
+    o.scan_translation.neighbour_points = static_cast<uint8_t>(std::clamp(value, 1.0, 5.0));
+    return;
+  }
+  if (name == "scan_odometry.count_isolated") {
+    o.scan_translation.count_isolated = value != 0.0;
+    return;
+  }
+  if (name == "scan_odometry.peak_ratio") {
+    o.scan_translation.peak_ratio = static_cast<float>(value);
+    return;
+  }
+  if (name == "scan_odometry.bin_width_m") {
+    o.scan_translation.bin_width_m = static_cast<float>(value);
+    return;
+  }
+  if (name == "scan_odometry.min_facing_deg") {
+    o.scan_translation.min_facing_rad = static_cast<float>(value * M_PI / 180.0);
+    return;
+  }
+  if (name == "scan_odometry.max_range_m") {
+    o.scan_translation.max_range_m = static_cast<float>(value);
+    return;
+  }
+  if (name == "heading_rate_horizon_s") {
+    o.heading_rate_horizon_s = value;
+    return;
+  }
   if (name == "map_period_s") {
     o.map_period_s = value;
     return;
@@ -151,9 +209,24 @@ double get_param(const ReplayOptions& o, const std::string& name) {
 }
 
 std::vector<std::string> param_names() {
-  std::vector<std::string> out{"prediction", "heading_rate_gain", "heading_rate_decay", "map_period_s"};
+  std::vector<std::string> out{"prediction", "heading_rate_gain", "heading_rate_decay", "map_period_s", "track_rotation",
+                                "heading_rate_horizon_s", "scan_odometry", "scan_odometry.min_quality",
+                                "scan_odometry.peak_ratio", "scan_odometry.peak_flank_m", "scan_odometry.bin_width_m",
+                                "scan_odometry.min_facing_deg", "scan_odometry.max_range_m",
+                                "scan_odometry.max_speed_mps", "scan_odometry.min_points",
+                                "scan_odometry.grazing_incidence_deg", "scan_odometry.neighbour_points",
+                                "scan_odometry.count_isolated"};
   for (const ParamEntry& e : kParams) out.push_back(e.name);
   return out;
+}
+
+bool replay_only_param(const std::string& name) {
+  static const char* const kReplayOnly[] = {"heading_rate_gain", "heading_rate_decay", "map_period_s",
+                                            "heading_rate_horizon_s", "track_rotation", "scan_odometry",
+                                            "heading.rotation_search_deg", "heading.rotation_min_weight",
+                                            "heading.rotation_min_quality"};
+  if (name.rfind("scan_odometry.", 0) == 0) return true;
+  return std::find(std::begin(kReplayOnly), std::end(kReplayOnly), name) != std::end(kReplayOnly);
 }
 
 ReplayOptions real_log_options() {
@@ -173,12 +246,26 @@ ReplayOptions real_log_options() {
   o.slam.max_range_used_m = 12.0f;
   o.slam.max_beam_offset_error_m = 1.0f;
   o.slam.min_incidence_rad = 0.0f;
+  // The board's unambiguous short-line exception (min_support_unambiguous_m, for the UAV's
+  // take-off in a corridor) is left out: with lines of 0.5 m and up it only lets 0.5-0.6 m
+  // lines measure, which on ACES (measured 2026-12-13) moved 1.157 -> 1.284 m without
+  // odometry (median 0.234 -> 0.227 m) and 0.108 -> 0.102 m with.
+  o.slam.min_support_unambiguous_m = o.slam.min_support_m;
   // A wheeled robot stops and turns on the spot: the constant-velocity prediction carries it
   // on through every stop (ACES with odometry heading: 1.48 m -> 0.43 m with zero motion).
   o.slam.prediction = icam::slam::Prediction::kZeroMotion;
   // The heading's constant-rate prediction (ACES without odometry: rot 5.6 -> 3.7 deg).
   o.heading_rate_gain = 0.3;
   o.heading_rate_decay = 0.8;
+  // The turn between scans from their own directions (target/heading scan_rotation.h) and a
+  // rate prediction that does not run away over gaps in the data (README, "Heading"): ACES
+  // without odometry 1.157 -> 0.695 m, rot 3.70 -> 1.37 deg, no 90-degree slips left.
+  o.track_rotation = true;
+  o.heading_rate_horizon_s = 1.5;
+  // Laser odometry (target/slam scan_translation.h) as the motion prior where there is no
+  // odometry: the axis a corridor does not measure moves with the scans instead of stopping
+  // (ACES without odometry 0.695 -> 0.463 m, median 0.237 -> 0.056 m).
+  o.scan_odometry = true;
   return o;
 }
 
@@ -227,8 +314,14 @@ ReplayResult replay_offline(const CarmenLog& log, const ReplayOptions& o) {
   r.initial_yaw_rad = start->yaw_rad;
   std::size_t i = start->scan;
   r.start_scan = i;
-  auto heading = std::make_unique<icam::heading::StandaloneHeadingEstimator<>>(o.heading);
+  // The scans' own turn stands in for odometry and is not used with it (ACES with odometry:
+  // 0.108 m without it, 0.291 m with it: the odometry's yaw change is the better prediction).
+  icam::heading::HeadingParams heading_params = o.heading;
+  heading_params.track_rotation = o.track_rotation && !o.use_odometry;
+  auto heading = std::make_unique<icam::heading::StandaloneHeadingEstimator<>>(heading_params);
   auto slam = std::make_unique<icam::slam::StandaloneOrthoSlam<>>(o.slam);
+  auto translation = std::make_unique<icam::slam::StandaloneScanTranslationTracker<>>(o.scan_translation);
+  const bool scan_odometry = o.scan_odometry && !o.use_odometry;
   ConvertedScan buf;
   heading->reset(static_cast<float>(r.initial_yaw_rad));
   slam->reset(icam::slam::Pose2{0.0f, 0.0f, static_cast<float>(r.initial_yaw_rad)});
@@ -253,7 +346,9 @@ ReplayResult replay_offline(const CarmenLog& log, const ReplayOptions& o) {
       const double dyaw = wrap_pi(m.odom.theta_rad - log.scans[i - 1].odom.theta_rad);
       h = heading->update(buf.scan, yaw_before + static_cast<float>(dyaw));
     } else if (o.heading_rate_gain > 0.0) {
-      h = heading->update(buf.scan, yaw_before + static_cast<float>(yaw_rate_radps * dt_s));
+      // The learnt rate says little about a gap in the data (ACES: 3 s in a turn).
+      const double horizon_s = std::min(dt_s, o.heading_rate_horizon_s);
+      h = heading->update(buf.scan, yaw_before + static_cast<float>(yaw_rate_radps * horizon_s));
     } else {
       h = heading->update(buf.scan);
     }
@@ -266,6 +361,12 @@ ReplayResult replay_offline(const CarmenLog& log, const ReplayOptions& o) {
     icam::slam::StepResult s;
     if (o.use_odometry && o.odometry_position_prior && i > r.start_scan) {
       const icam::slam::MotionPrior prior = odometry_prior(log.scans[i - 1].odom, m.odom, yaw_before);
+      s = slam->step(buf.scan, h.yaw_rad, buf.scan.stamp_ms, update_map, prior);
+    } else if (scan_odometry) {
+      const icam::slam::ScanTranslation t = translation->measure(buf.scan, h.yaw_rad, buf.scan.stamp_ms);
+      r.scan_odometry_x += t.x.valid ? 1 : 0;
+      r.scan_odometry_y += t.y.valid ? 1 : 0;
+      icam::slam::MotionPrior prior{t.x.move_m, t.y.move_m, t.x.valid, t.y.valid};
       s = slam->step(buf.scan, h.yaw_rad, buf.scan.stamp_ms, update_map, prior);
     } else {
       s = slam->step(buf.scan, h.yaw_rad, buf.scan.stamp_ms, update_map);

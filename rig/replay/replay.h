@@ -21,6 +21,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -30,6 +31,7 @@
 #include "target/heading/heading_params.h"
 #include "target/slam/map_line.h"
 #include "target/slam/scan.h"
+#include "target/slam/scan_translation.h"
 #include "target/slam/slam_params.h"
 
 namespace rig::replay {
@@ -58,6 +60,20 @@ struct ReplayOptions {
   double heading_rate_gain = 0.0;
   // The learnt rate decays by this factor per scan without a valid heading, 0 .. 1.
   double heading_rate_decay = 1.0;
+  // The learnt rate is extrapolated over at most this much of the time since the last scan
+  // [s], 0 .. inf: over a gap in the data (ACES: 3 s in the middle of a turn) a rate from
+  // the scans before it predicts a turn far larger than the robot made, and the heading
+  // locks onto the wrong quarter.
+  double heading_rate_horizon_s = std::numeric_limits<double>::infinity();
+  // Without odometry: the turn since the previous scan from the two scans' surface
+  // directions (HeadingParams::track_rotation, target/heading scan_rotation.h) refines the
+  // prediction. Never with use_odometry (its yaw change is the better prediction).
+  bool track_rotation = false;
+  // Without odometry: the displacement since the previous scan from the two scans
+  // (target/slam scan_translation.h, laser odometry) is OrthoSlam::step's motion prior on
+  // each axis it measures.
+  bool scan_odometry = false;
+  icam::slam::ScanTranslationParams scan_translation;
   // The map is updated when at least this much log time has passed since its last update
   // [s], 0 .. 5 (0: every scan). The paper's SLAM board: 1 Hz.
   double map_period_s = 1.0;
@@ -111,6 +127,8 @@ struct ReplayResult {
   bool map_full = false;
   std::size_t beams = 0;
   std::size_t beams_no_return = 0;  // at or beyond no_return_m, or below min_range_m
+  std::size_t scan_odometry_x = 0;  // scans whose displacement along x the scans measured
+  std::size_t scan_odometry_y = 0;
   std::size_t scans_truncated = 0;  // more beams than the firmware's capacity (the rest dropped)
   double run_time_s = 0.0;          // wall clock of the SLAM loop
   double step_us_max = 0.0;
@@ -122,6 +140,11 @@ struct ReplayResult {
 void set_param(ReplayOptions& options, const std::string& name, double value);
 // The names set_param knows.
 std::vector<std::string> param_names();
+// Offline-only parameters, not passed to the board through the wire: the board has its own
+// map period and heading prediction (the vehicle's yaw), no learnt yaw rate, no measured
+// turn between scans (its firmware default keeps HeadingParams::track_rotation off) and no
+// scan odometry.
+bool replay_only_param(const std::string& name);
 
 // The options this replay uses on the real logs by default (README: how they were chosen).
 ReplayOptions real_log_options();

@@ -19,7 +19,8 @@ struct LockstepOptions {
 
 class LockstepMaster final : private icam::lockstep::Handler {
  public:
-  // fd: the rig's end of the clock channel (a socketpair). wires: in the order of `kinds`.
+  // fd: the rig's end of the clock channel (a socketpair; made blocking with a receive
+  // time-out). wires: in the order of `kinds`.
   LockstepMaster(int fd, std::vector<Wire*> wires, std::vector<icam::lockstep::PortKind> kinds,
                  LockstepOptions options = {});
 
@@ -41,6 +42,8 @@ class LockstepMaster final : private icam::lockstep::Handler {
   // Reads the clock channel and the wires until pred() or the time-out.
   template <typename Pred>
   void wait(Pred pred, const char* what, double tick_start_s);
+  // ms: one sleep while waiting for the firmware (the reply time-out is checked between them)
+  static constexpr int kPollSliceMs = 20;
 
   int fd_;
   std::vector<Wire*> wires_;

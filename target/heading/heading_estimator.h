@@ -10,6 +10,7 @@
 
 #include "target/heading/folded_histogram.h"
 #include "target/heading/heading_params.h"
+#include "target/heading/scan_rotation.h"
 #include "target/slam/point2.h"
 #include "target/slam/scan.h"
 #include "target/slam/scan_points.h"
@@ -39,6 +40,12 @@ struct HeadingResult {
   uint8_t far_peak_scans = 0;
   // The heading was measured from a learned slanted wall (no axis near the prediction).
   bool from_slanted_wall = false;
+  // With params.track_rotation: the turn since the previous scan measured from the two
+  // scans' directions (scan_rotation.h), added to the prediction; invalid: the caller's
+  // prediction was used as it was.
+  bool rotation_valid = false;
+  float rotation_rad = 0.0f;
+  float rotation_quality = 0.0f;
 };
 
 // A slanted wall's direction in the folded histogram, relative to the axes' peak.
@@ -82,6 +89,8 @@ class HeadingEstimator {
   // is kept. source says what the prediction is worth: kVehicleMotion (the vehicle's own
   // measured yaw change) trusts it and holds a peak beyond track_window_rad to the drift
   // bound and the confirmation (HeadingParams, "a prediction from the vehicle's own motion").
+  // With params.track_rotation the measured turn since the previous scan, searched around
+  // the predicted turn, refines the prediction first.
   HeadingResult update(const icam::slam::Scan& scan, float predicted_yaw_rad,
                        PredictionSource source = PredictionSource::kContinuity);
 
@@ -117,6 +126,7 @@ class HeadingEstimator {
   float far_offset_rad_ = 0.0f;
   uint8_t far_scans_ = 0;
   FoldedHistogram histogram_;
+  ScanRotationTracker rotation_;
   icam::slam::ScanPoints points_;  // over the caller's buffer
   // Local surface direction of each point (wall_runs.h), kept for the refinement; the
   // caller's buffer, points_.capacity() entries.

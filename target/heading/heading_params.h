@@ -12,6 +12,8 @@ constexpr uint16_t kMaxHistogramBins = 360;
 // Slanted wall directions remembered (learned_directions in HeadingEstimator); when full, the
 // one seen on the fewest scans gives way.
 constexpr uint8_t kMaxSlantedDirections = 4;
+// Bins of the scan-to-scan rotation histogram over 180 degrees (1 degree each; scan_rotation.h).
+constexpr uint16_t kRotationBins = 180;
 
 struct HeadingParams {
   // --- local surface direction (one per scan point) ---
@@ -119,6 +121,22 @@ struct HeadingParams {
   // compass), and with 5 deg the hall lost the wall after a few scans and the prediction
   // wandered until the slanted wall, read as an axis, captured it.
   float slanted_track_window_rad = icam::slam::deg_to_rad(10.0f);
+
+  // --- scan-to-scan rotation (scan_rotation.h) ---
+  // The turn since the previous scan, from correlating the two scans' direction histograms
+  // (any surface, not only orthogonal walls), is added to the prediction before the folded
+  // histogram is read. Off by default: on the UAV the vehicle's own yaw change is the
+  // prediction (target/apps); rig/replay turns it on for the wheeled robots' real logs,
+  // which turn on the spot where the folded histogram sees no wall (ACES: 60 degrees
+  // without a measurement, then the next one locks onto the wrong quarter).
+  bool track_rotation = false;
+  // The rotation is searched within this of the caller's predicted turn [rad], 5 .. 89 deg.
+  float rotation_search_rad = icam::slam::deg_to_rad(45.0f);
+  // Each of the two scans needs at least this much direction weight [m^3] (the folded
+  // histogram's unit), 0.1 .. 20.
+  float rotation_min_weight = 2.0f;
+  // Normalised correlation at the peak below this is not a rotation, 0 .. 1.
+  float rotation_min_quality = 0.5f;
 };
 
 // Where the caller's prediction comes from (HeadingEstimator::update).

@@ -42,6 +42,7 @@ ParamIssue check(const SlamParams& p) {
   ICAM_RETURN_IF_BAD(check_range(p.match_min_overlap_m, -1.0f, 1.0f, "slam.match_min_overlap_m"));
   ICAM_RETURN_IF_BAD(check_range(p.mode_window_m, 0.01f, 0.2f, "slam.mode_window_m"));
   ICAM_RETURN_IF_BAD(check_range(p.min_support_m, 0.1f, 5.0f, "slam.min_support_m"));
+  ICAM_RETURN_IF_BAD(check_range(p.min_support_unambiguous_m, 0.1f, 5.0f, "slam.min_support_unambiguous_m"));
   ICAM_RETURN_IF_BAD(check_range(p.end_weight_m, 0.0f, 5.0f, "slam.end_weight_m"));
   ICAM_RETURN_IF_BAD(check_range(p.end_offset_tolerance_m, 0.02f, 0.5f, "slam.end_offset_tolerance_m"));
   ICAM_RETURN_IF_BAD(check_range(p.end_max_bearing_gap_rad, deg_to_rad(0.1f), deg_to_rad(10.0f),
@@ -59,6 +60,24 @@ ParamIssue check(const SlamParams& p) {
   ICAM_RETURN_IF_BAD(check_range(p.map_merge_gap_m, 0.0f, 0.5f, "slam.map_merge_gap_m"));
   // The search must at least cover the margin of a single step.
   if (p.max_search_m < p.match_margin_m) return {ParamError::kInconsistent, "slam.max_search_m"};
+  return {};
+}
+
+ParamIssue check(const ScanTranslationParams& p) {
+  ICAM_RETURN_IF_BAD(check_range(p.bin_width_m, 0.01f, 0.2f, "scan_translation.bin_width_m"));
+  // The histogram spans kTranslationBins / 2 bins on either side of the vehicle.
+  const float span_m = 0.5f * static_cast<float>(kTranslationBins) * p.bin_width_m;
+  ICAM_RETURN_IF_BAD(check_range(p.max_range_m, 1.0f, span_m, "scan_translation.max_range_m"));
+  ICAM_RETURN_IF_BAD(check_range(p.max_speed_mps, 0.1f, 5.0f, "scan_translation.max_speed_mps"));
+  ICAM_RETURN_IF_BAD(check_range(p.search_margin_m, 0.0f, 1.0f, "scan_translation.search_margin_m"));
+  ICAM_RETURN_IF_BAD(check_range(as_float(p.neighbour_points), 1.0f, 5.0f, "scan_translation.neighbour_points"));
+  ICAM_RETURN_IF_BAD(check_range(p.neighbour_gap_m, 0.05f, 1.0f, "scan_translation.neighbour_gap_m"));
+  ICAM_RETURN_IF_BAD(check_range(p.grazing_incidence_rad, deg_to_rad(2.0f), deg_to_rad(30.0f), "scan_translation.grazing_incidence_rad"));
+  ICAM_RETURN_IF_BAD(check_range(p.min_facing_rad, deg_to_rad(10.0f), deg_to_rad(80.0f), "scan_translation.min_facing_rad"));
+  ICAM_RETURN_IF_BAD(check_range(as_float(p.min_points), 3.0f, 500.0f, "scan_translation.min_points"));
+  ICAM_RETURN_IF_BAD(check_range(p.min_quality, 0.0f, 1.0f, "scan_translation.min_quality"));
+  ICAM_RETURN_IF_BAD(check_range(p.peak_flank_m, 0.05f, 1.0f, "scan_translation.peak_flank_m"));
+  ICAM_RETURN_IF_BAD(check_range(p.peak_ratio, 0.0f, 1.0f, "scan_translation.peak_ratio"));
   return {};
 }
 
