@@ -34,10 +34,11 @@ icam_mission(room_pilot_faults room_pilot_faults)
 # The office floor: a 4 m corridor with rooms behind 4 m openings and 1.5 m doors (542 s of
 # flight; its own criteria).
 icam_mission(office office)
-# hall is flown by hand for now (`benchrig run fixtures/scenarios/hall.yaml`): hall (URG-04LX, 5.6 m) completes without collision and meets its heading
-# criterion (the 25° wall is learned beside the axes and measures the heading where it alone
-# is in view: RMS 0.38°, max 2.16°), but fails its map criteria (mean error 0.47 m, precision
-# 0.29, recall 0.23): the position along the axis no wall within 5.6 m measures is dead
-# reckoning (x 0.61 m short after the 12 m of north wall, y 0.79 m after the 11.8 m of the
-# 25° wall), and the walls first seen after those stretches are mapped that far off. It joins
-# this list when it passes, rather than sit here failing every CI run.
+# hall is flown by hand for now (`benchrig run fixtures/scenarios/hall.yaml`): hall (URG-04LX,
+# 5.6 m) completes without collision and meets its heading criterion (the 25° wall is learned
+# beside the axes and measures the heading where it alone is in view: RMS 0.37°, max 2.16°),
+# but fails its map criteria (mean error 0.48 m, precision 0.29, recall 0.23): the position
+# along the axis no wall within 5.6 m measures is dead reckoning (x 0.61 m short after the
+# 12 m of north wall, y 0.79 m off after the 11.8 m of the 25° wall), and the walls first
+# seen after those stretches are mapped that far off. It joins this list when it passes,
+# rather than sit here failing every CI run.
