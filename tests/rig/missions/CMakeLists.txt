@@ -42,3 +42,9 @@ icam_mission(office office)
 # 12 m of north wall, y 0.79 m off after the 11.8 m of the 25° wall), and the walls first
 # seen after those stretches are mapped that far off. It joins this list when it passes,
 # rather than sit here failing every CI run.
+
+# The README's demo command as written (scripts/demo), on this build: it must fly exp1 and pass.
+add_test(NAME mission.readme_demo
+         COMMAND ${CMAKE_COMMAND} -E env ICAM_DEMO_NO_BUILD=1 BUILD_DIR=${CMAKE_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR}/scripts/demo --out ${runs_dir}/readme_demo)
+set_tests_properties(mission.readme_demo PROPERTIES LABELS "mission" TIMEOUT 900)
