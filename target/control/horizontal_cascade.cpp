@@ -39,7 +39,7 @@ BodyStick HorizontalCascade::step(const Setpoint& sp, const Measurement& m, floa
   float vx_sp = 0.0f;
   float vy_sp = 0.0f;
   velocity_setpoint(sp, m, dt_s, &vx_sp, &vy_sp);
-  velocity_.update(velocity_input(m), dt_s);
+  velocity_.update(m, dt_s);
   const float vx = velocity_.vx_mps();
   const float vy = velocity_.vy_mps();
   float ax = 0.0f;
@@ -63,23 +63,8 @@ BodyStick HorizontalCascade::step(const Setpoint& sp, const Measurement& m, floa
   return BodyStick{c * ax + s * ay, -s * ax + c * ay};
 }
 
-VelocityInput HorizontalCascade::velocity_input(const Measurement& m) {
-  VelocityInput in;
-  in.x_m = m.x_m;
-  in.y_m = m.y_m;
-  in.yaw_rad = m.yaw_rad;
-  in.x_measured = m.x_measured;
-  in.y_measured = m.y_measured;
-  in.roll_rad = m.roll_rad;
-  in.pitch_rad = m.pitch_rad;
-  in.attitude_valid = m.attitude_valid;
-  in.stamp_ms = m.stamp_ms;
-  in.stamped = m.stamped;
-  return in;
-}
-
 void HorizontalCascade::observe(const Measurement& m, float dt_s) {
-  velocity_.update(velocity_input(m), dt_s);
+  velocity_.update(m, dt_s);
   pos_x_.observe(m.x_m, dt_s);
   pos_y_.observe(m.y_m, dt_s);
   vel_x_.observe(velocity_.vx_mps(), dt_s);

@@ -60,7 +60,6 @@ class HorizontalCascade {
   void velocity_setpoint(const Setpoint& sp, const Measurement& m, float dt_s, float* vx_sp, float* vy_sp);
 
   HorizontalCascadeParams params_;
-  static VelocityInput velocity_input(const Measurement& m);
 
   VelocityEstimator velocity_;
   PidAxis pos_x_;

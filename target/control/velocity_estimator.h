@@ -26,6 +26,7 @@
 #pragma once
 #include <stdint.h>
 
+#include "target/control/control_types.h"
 #include "target/control/derivative_filter.h"
 
 namespace icam::control {
@@ -48,22 +49,10 @@ struct VelocityEstimatorParams {
   float pose_velocity_gain = 0.4f;
 };
 
-// One period's input: the SLAM position and which axes it measured, the laser yaw, and the
-// attitude the vehicle reports.
-struct VelocityInput {
-  float x_m = 0.0f;
-  float y_m = 0.0f;
-  float yaw_rad = 0.0f;
-  bool x_measured = true;
-  bool y_measured = true;
-  float roll_rad = 0.0f;
-  float pitch_rad = 0.0f;
-  bool attitude_valid = false;
-  // The position's stamp (ms, the SLAM board's scan clock, wraps); stamped false: every
-  // update is a new position dt_s after the last.
-  uint32_t stamp_ms = 0;
-  bool stamped = false;
-};
+// One period's input is the controllers' Measurement (control_types.h): the SLAM position and
+// which axes it measured, the laser yaw, the attitude the vehicle reports and the pose's stamp
+// (z is not used here).
+using VelocityInput = Measurement;
 
 class VelocityEstimator {
  public:
