@@ -212,10 +212,18 @@ TEST(PtyLink, AFullLineTakesWhatFitsWithoutBlockingOrThrowing) {
   TempDir dir;
   PtyLink link(dir / "laser");
   const std::vector<uint8_t> big(1 << 20, 0x41);
-  const std::size_t taken = link.write(big);
+  std::size_t taken = link.write(big);
   EXPECT_GT(taken, 0u);
   EXPECT_LT(taken, big.size());
-  EXPECT_EQ(link.write(big), 0u);
+  // The kernel moves bytes from the pty's write side to the reader's input buffer in a worker,
+  // so room can open up just after a full write (one CI run under load saw a second write take
+  // bytes). What matters: writes stay non-blocking and end up taking nothing while the buffers
+  // are full, and the buffers are finite.
+  constexpr int kMaxWrites = 1000;
+  std::size_t more = 0;
+  for (int i = 0; i < kMaxWrites && (more = link.write(big)) != 0; ++i) taken += more;
+  EXPECT_EQ(more, 0u);
+  EXPECT_LT(taken, big.size());
   // Dropping what nobody read makes room again.
   link.discard_unread_output();
   EXPECT_GT(link.write(big), 0u);
