@@ -1,7 +1,6 @@
 #include "rig/replay/through_wire.h"
 
 #include <fcntl.h>
-#include <sys/socket.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -136,24 +135,9 @@ ReplayResult replay_through_wire(const CarmenLog& log, const ReplayOptions& o, c
     }
   }
 
-  int sv[2];
-  if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0)
-    throw std::runtime_error("cannot create the lockstep clock channel");
-  const int clock_fd = sv[0];
-  ::fcntl(clock_fd, F_SETFL, ::fcntl(clock_fd, F_GETFL) | O_NONBLOCK);
   const auto exe = w.icam_host.empty() ? sim::default_icam_host() : w.icam_host;
-  if (!std::filesystem::exists(exe)) {
-    ::close(sv[0]);
-    ::close(sv[1]);
-    throw std::runtime_error("the firmware host build is not at " + exe.string() + " (build icam-host)");
-  }
-  std::vector<std::string> argv = {exe.string()};
-  argv.insert(argv.end(), args.begin(), args.end());
-  argv.push_back("--lockstep");
-  argv.push_back(std::to_string(sv[1]));
   sim::ChildProcess firmware;
-  firmware.start(argv, {sv[1]});
-  ::close(sv[1]);
+  const int clock_fd = sim::start_lockstep_firmware(firmware, exe, args, "build icam-host").clock_fd;
 
   const auto wall_start = std::chrono::steady_clock::now();
   auto last_progress = wall_start;

@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -76,6 +77,30 @@ void ChildProcess::stop(int grace_ms) {
   kill(pid_, SIGKILL);
   int status = 0;
   if (waitpid(pid_, &status, 0) == pid_) exit_ = describe(status);
+}
+
+LockstepFirmware start_lockstep_firmware(ChildProcess& child, const std::filesystem::path& exe,
+                                         const std::vector<std::string>& args, const std::string& missing_hint) {
+  if (!std::filesystem::exists(exe))
+    throw std::runtime_error("the firmware host build is not at " + exe.string() + " (" + missing_hint + ")");
+  int sv[2];
+  if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0)
+    throw std::runtime_error("cannot create the lockstep clock channel");
+  LockstepFirmware f;
+  f.clock_fd = sv[0];
+  f.argv = {exe.string()};
+  f.argv.insert(f.argv.end(), args.begin(), args.end());
+  f.argv.push_back("--lockstep");
+  f.argv.push_back(std::to_string(sv[1]));
+  try {
+    child.start(f.argv, {sv[1]});
+  } catch (...) {
+    close(sv[0]);
+    close(sv[1]);
+    throw;
+  }
+  close(sv[1]);  // the child holds its end
+  return f;
 }
 
 }  // namespace rig::sim

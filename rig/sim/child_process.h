@@ -37,4 +37,15 @@ class ChildProcess {
   std::optional<std::string> exit_;
 };
 
+// Starts the host build in lockstep: a clock channel (a socketpair), the child's end inherited
+// and named on its command line (`exe args... --lockstep FD`). Returns the rig's end (for a
+// LockstepMaster, which owns its flags) and the command line used. Throws std::runtime_error,
+// leaking no descriptor, when exe is missing (`missing_hint` says what to do) or cannot start.
+struct LockstepFirmware {
+  int clock_fd = -1;
+  std::vector<std::string> argv;
+};
+LockstepFirmware start_lockstep_firmware(ChildProcess& child, const std::filesystem::path& exe,
+                                         const std::vector<std::string>& args, const std::string& missing_hint);
+
 }  // namespace rig::sim

@@ -335,20 +335,10 @@ void Mission::setup() {
 }
 
 void Mission::start_firmware() {
-  int sv[2];
-  if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0)
-    throw std::runtime_error("cannot create the lockstep clock channel");
-  clock_fd_ = sv[0];  // LockstepMaster makes it blocking, with a receive time-out
   const auto exe = options_.icam_host.empty() ? default_icam_host() : options_.icam_host;
-  if (!std::filesystem::exists(exe))
-    throw std::runtime_error("the firmware host build is not at " + exe.string() + " (build it, or pass --icam-host)");
-  std::vector<std::string> argv = {exe.string()};
-  for (auto& a : firmware_args()) argv.push_back(std::move(a));
-  argv.push_back("--lockstep");
-  argv.push_back(std::to_string(sv[1]));
-  firmware_.start(argv, {sv[1]});
-  ::close(sv[1]);
-  record_->event(0.0, "firmware_start", {{"pid", firmware_.pid()}, {"argv", argv}});
+  const auto started = start_lockstep_firmware(firmware_, exe, firmware_args(), "build it, or pass --icam-host");
+  clock_fd_ = started.clock_fd;  // LockstepMaster makes it blocking, with a receive time-out
+  record_->event(0.0, "firmware_start", {{"pid", firmware_.pid()}, {"argv", started.argv}});
   lockstep_ = std::make_unique<LockstepMaster>(
       clock_fd_, std::vector<Wire*>{laser_wire_.get(), vehicle_wire_.get(), telemetry_wire_.get()},
       std::vector<icam::lockstep::PortKind>{icam::lockstep::PortKind::kLaser, icam::lockstep::PortKind::kVehicle,
