@@ -86,7 +86,8 @@ SlamBoard::SlamBoard(const SlamBoardParams& params, hal::Uart& laser, hal::Uart&
       board_tx_(board_link, clock, boardlink::make_encoder(boardlink::kSourceSlamBoard), kBoardLinkIdleMs),
       telemetry_(telemetry_uart, clock, telemetry::kSourceSlamBoard, params.telemetry),
       heartbeat_(boardlink::kHeartbeatPeriodMs),
-      stats_(params.stats_period_ms) {
+      stats_(params.stats_period_ms),
+      vehicle_yaw_(params.vehicle_yaw) {
   heading_.reset(params.initial_yaw_rad);
   slam_.reset(slam::Pose2{0.0f, 0.0f, params.initial_yaw_rad});
   map_publisher_.request_snapshot();  // the ground station has nothing at start-up
@@ -127,30 +128,13 @@ void SlamBoard::step() {
 }
 
 float SlamBoard::predicted_yaw_rad(bool nav_fresh) {
-  // The previous heading plus the vehicle's own yaw change since the previous scan. The IMU's
-  // yaw has its own zero, but its change is the vehicle's turn.
-  float predicted = heading_.yaw_rad();
+  // The previous heading plus the vehicle's own yaw change since the previous scan.
+  const float previous_rad = heading_.yaw_rad();
   if (!params_.predict_heading_from_vehicle || !nav_fresh) {
-    have_vehicle_yaw_ = false;
-    return predicted;
+    vehicle_yaw_.reset();
+    return previous_rad;
   }
-  if (have_vehicle_yaw_) {
-    float delta = static_cast<float>(nav_.vehicle_yaw_mrad - last_vehicle_yaw_mrad_) * 0.001f;
-    while (delta > kHalfTurnRad) delta -= 2.0f * kHalfTurnRad;
-    while (delta < -kHalfTurnRad) delta += 2.0f * kHalfTurnRad;
-    // Timed by the NavState stamps (the nav board's clock, when the yaw was read), not by
-    // the scans: two scans close together may carry yaws a whole NavState period apart.
-    const float max_rad = params_.max_vehicle_yaw_rate_rps * static_cast<float>(nav_.stamp_ms - last_vehicle_yaw_ms_) * 0.001f;
-    if (fabsf(delta) <= max_rad) {
-      predicted += delta;
-    } else {
-      ++vehicle_yaw_jumps_;  // the IMU's new zero is taken as it is: later changes are turns again
-    }
-  }
-  last_vehicle_yaw_ms_ = nav_.stamp_ms;
-  last_vehicle_yaw_mrad_ = nav_.vehicle_yaw_mrad;
-  have_vehicle_yaw_ = true;
-  return predicted;
+  return previous_rad + vehicle_yaw_.on_reading(nav_.vehicle_yaw_mrad, nav_.stamp_ms);
 }
 
 void SlamBoard::process_scan(uint32_t now_ms) {
@@ -348,7 +332,7 @@ void SlamBoard::send_periodic(uint32_t now_ms) {
     fc[telemetry::Fault::kLaserRepeatedStamps] = saturate16(c.scans_dropped_repeated_stamp);
     fc[telemetry::Fault::kLaserFrozenScans] = saturate16(scan_health_.counters().frozen_scans);
     fc[telemetry::Fault::kLaserRepairedScans] = saturate16(c.scans_repaired);
-    fc[telemetry::Fault::kVehicleYawJumps] = saturate16(vehicle_yaw_jumps_);
+    fc[telemetry::Fault::kVehicleYawJumps] = saturate16(vehicle_yaw_.jumps());
     // The nav board's own (board link NavFaults): its quad link and the vehicle's reports.
     fc[telemetry::Fault::kQuadlinkCrc] = nav_faults_.quadlink_crc;
     fc[telemetry::Fault::kQuadlinkDropped] = nav_faults_.quadlink_dropped;

@@ -12,6 +12,7 @@
 #include "protocol/boardlink/receiver.h"
 #include "target/apps/period.h"
 #include "target/apps/scan_health.h"
+#include "target/apps/vehicle_yaw_gate.h"
 #include "target/drivers/framed_port/framed_port.h"
 #include "target/drivers/scip/scip_client.h"
 #include "target/drivers/telemetry/map_publisher.h"
@@ -54,11 +55,9 @@ struct SlamBoardParams {
   // reported in NavState, so the histogram's 90° ambiguity is resolved near the prediction
   // even in fast turns (target/heading README). false: continuity from the previous heading.
   bool predict_heading_from_vehicle = true;
-  // rad/s, range [0.2, 5]: the fastest the vehicle's yaw can really change (the yaw loop's
-  // bound gives at most 0.66 rad/s in exp1's turns). A bigger IMU yaw change between two
-  // scans is a jump of the IMU, not a turn: it is not added to the prediction (counted in
-  // vehicle_yaw_jumps), so it cannot pick the wrong one of the histogram's 90° solutions.
-  float max_vehicle_yaw_rate_rps = 1.0f;
+  // The IMU yaw changes too fast for a turn are jumps, kept out of the prediction
+  // (vehicle_yaw_gate.h; counted in vehicle_yaw_jumps).
+  VehicleYawGateParams vehicle_yaw{};
   // Telemetry link: heartbeat 1000 ms, line idle 20 ms (a 106 B frame takes 18.4 ms at
   // 57600 bit/s, the slowest rate a scenario gives the link), ground station timeout 3000 ms.
   drivers::TelemetryClientParams telemetry{1000, 20, 3000};
@@ -78,7 +77,7 @@ class SlamBoard final : private boardlink::Handler {
   const ScanHealth& scan_health() const { return scan_health_; }
   uint32_t slam_steps() const { return slam_steps_; }
   // IMU yaw changes between scans too fast for a turn, kept out of the heading prediction.
-  uint32_t vehicle_yaw_jumps() const { return vehicle_yaw_jumps_; }
+  uint32_t vehicle_yaw_jumps() const { return vehicle_yaw_.jumps(); }
   uint32_t map_revision() const { return map_publisher_.revision(); }
 
  private:
@@ -129,11 +128,7 @@ class SlamBoard final : private boardlink::Handler {
   uint32_t slam_steps_ = 0;
   uint32_t last_cycle_us_ = 0;
   uint8_t heading_quality_ = 0;
-  // The vehicle's IMU yaw at the previous scan (for the heading prediction).
-  int16_t last_vehicle_yaw_mrad_ = 0;
-  bool have_vehicle_yaw_ = false;
-  uint32_t last_vehicle_yaw_ms_ = 0;  // NavState stamp of that yaw (nav board clock)
-  uint32_t vehicle_yaw_jumps_ = 0;
+  VehicleYawGate vehicle_yaw_;  // the IMU yaw changes between scans, jumps kept out
   uint32_t scans_used_ = 0;
 };
 
