@@ -19,7 +19,7 @@ float VehicleYawGate::on_reading(int16_t yaw_mrad, uint32_t stamp_ms) {
     // Timed by the NavState stamps, not by the scans: two scans close together may carry
     // yaws a whole NavState period apart.
     const float dt_s = static_cast<float>(stamp_ms - previous_stamp_ms_) * kSecondsPerMs;
-    const float max_rad = params_.max_rate_rps * dt_s;
+    const float max_rad = params_.max_rate_rps * dt_s + params_.max_wander_rad;
     if (fabsf(delta_rad) <= max_rad) {
       accepted_rad = delta_rad;
     } else {

@@ -3,7 +3,12 @@
 // the vehicle's turn. It can also jump (a magnetometer re-zeroing, a fused heading reset): a
 // change faster than the vehicle can turn is such a jump, counted and kept out of the
 // prediction, so it cannot pick the wrong one of the heading histogram's 90° solutions.
-// After a jump the new zero is taken as it is: later changes are turns again.
+// The bound is the turn plus what the reading wanders by on its own between two NavStates:
+// the magnetometer's disturbance indoors and the reading's age (NavState carries the latest
+// 20 Hz VehicleState, up to 50 ms older than its stamp, and the age differs between two).
+// With the defaults a jump of more than 0.3 rad (17°) between scans 200 ms apart is counted,
+// less a turn against it; a smaller one is not, and it cannot move the prediction out of the
+// histogram's ±45° either. After a jump the new zero is taken as it is: later changes are turns again.
 #pragma once
 #include <stdint.h>
 
@@ -13,6 +18,11 @@ struct VehicleYawGateParams {
   // rad/s, range [0.2, 5]: the fastest the vehicle's yaw can really change (the yaw loop's
   // bound gives at most 0.66 rad/s in exp1's turns).
   float max_rate_rps = 1.0f;
+  // rad, range [0, 0.3]: how far the reading may change beyond the turn without being a jump.
+  // In faults_room_pilot_take_over a turn at 0.6 rad/s (0.12 rad in 200 ms) came with a
+  // 0.205 rad change: 0.085 rad of wander (rig/devices/ar100b's disturbance: sd 0.12 rad,
+  // correlation 4 s, so about 0.04 rad sd per 200 ms, plus the reading's age in the turn).
+  float max_wander_rad = 0.1f;
 };
 
 class VehicleYawGate {

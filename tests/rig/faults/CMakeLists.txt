@@ -65,7 +65,7 @@ icam_fault_mission(faults_room_reboot_scip11 TIMEOUT 120 RECOVER_MAX_S 2
 icam_fault_mission(faults_room_baro_stuck TIMEOUT 120 EXPECT "${fw}.baro_stuck==1")
 icam_fault_mission(faults_room_baro_noise TIMEOUT 120 EXPECT "${fw}.baro_stuck==0")
 icam_fault_mission(faults_room_yaw_jump TIMEOUT 120 EXPECT "${fw}.vehicle_yaw_jumps==1")
-# 80 deg: the SLAM board gates the IMU yaw change (max_vehicle_yaw_rate_rps), so the jump
+# 80 deg: the SLAM board gates the IMU yaw change (VehicleYawGate), so the jump
 # does not steer the heading histogram's 90 deg ambiguity.
 icam_fault_mission(faults_room_yaw_jump_large TIMEOUT 120 EXPECT "${fw}.vehicle_yaw_jumps==1")
 # 0.75 V low: reported (battery_low), the lap goes on; 2 V low: critical, the nav board ends
@@ -73,9 +73,12 @@ icam_fault_mission(faults_room_yaw_jump_large TIMEOUT 120 EXPECT "${fw}.vehicle_
 icam_fault_mission(faults_room_battery_sag TIMEOUT 120 EXPECT "${fw}.battery_low==1" "${fw}.battery_critical==0")
 icam_fault_mission(faults_room_battery_critical TIMEOUT 120
   EXPECT "${fw}.battery_critical==1" "${fw}.battery_low>=1")
-# One take-over of 1 s (5 control periods in manual: 1.0 s, in 0.1 s units).
+# One take-over of 1 s (5 control periods in manual: 1.0 s, in 0.1 s units). No yaw jump is
+# injected: the IMU yaw's own wander in the turns (0.205 rad in 200 ms at 0.6 rad/s, seed 3)
+# must not count as one (target/apps/vehicle_yaw_gate.h, max_wander_rad).
 icam_fault_mission(faults_room_pilot_take_over TIMEOUT 120
-  EXPECT "${fw}.pilot_take_overs==1" "${fw}.pilot_manual_ds>=9" "${fw}.pilot_manual_ds<=12")
+  EXPECT "${fw}.pilot_take_overs==1" "${fw}.pilot_manual_ds>=9" "${fw}.pilot_manual_ds<=12"
+         "${fw}.vehicle_yaw_jumps==0")
 # 40 stuck scans (~8 s blind on the first leg): the SLAM board flags the pose invalid, the nav
 # board brakes against the velocity it had (target/apps/blind_brake.h: 0.3 m/s below 0.05 m/s
 # in 1.4 s, 0.42 m travelled blind instead of 1.6 m coasting at zero tilt), hovers, and the

@@ -4,5 +4,6 @@ icam_test(target_apps_tests
     scan_health_test.cpp
     vehicle_health_test.cpp
     blind_brake_test.cpp
+    vehicle_yaw_gate_test.cpp
   LIBS icam_target_apps
   LABELS target faults)
