@@ -8,6 +8,7 @@ icam_rig_library(rig_sim
   vehicle_overrides.cpp
   port_plan.cpp
   latency_summary.cpp
+  laser_model.cpp
   mission.cpp)
 target_link_libraries(rig_sim PUBLIC
   rig_faults rig_transport rig_devices_hokuyo rig_devices_hokuyo_world rig_devices_ar100b rig_devices_ground_station rig_physics

@@ -33,6 +33,7 @@
 #include "rig/scenario/scenario_error.h"
 #include "rig/scenario/scenario_loader.h"
 #include "rig/sim/child_process.h"
+#include "rig/sim/laser_model.h"
 #include "rig/sim/lockstep_master.h"
 #include "rig/sim/pose_history.h"
 #include "rig/sim/run_record.h"
@@ -273,7 +274,6 @@ void Mission::setup() {
   devices::hokuyo::HokuyoOptions hokuyo;
   hokuyo.model = scenario::to_string(scenario_.laser);
   hokuyo.seed = scenario_.seed * 7919u + 1u;
-  const double max_range_m = scenario_.laser == scenario::LaserModel::kUtm30lx ? 30.0 : 5.6;
   hokuyo_ = std::make_unique<devices::hokuyo::HokuyoDevice>(
       hokuyo, devices::hokuyo::world_range_source(
                   *caster_,
@@ -281,7 +281,7 @@ void Mission::setup() {
                     const TruePose p = history_.at(t_s);
                     return devices::hokuyo::SensorPose{p.x_m, p.y_m, p.z_m, p.yaw_rad};
                   },
-                  max_range_m));
+                  laser_reach_m(scenario_.laser)));
   devices::ar100b::Ar100bOptions vehicle;
   vehicle.seed = scenario_.seed * 104729u + 3u;
   vehicle.bit_rate = scenario_.bit_rates.vehicle;
@@ -672,7 +672,7 @@ int Mission::finish() {
   rec.scans = scans_used_;
   report::ScoringOptions scoring;
   scoring.map.altitude_m = scenario_.mission.altitude_m;
-  scoring.map.visibility.laser_range_m = scenario_.laser == scenario::LaserModel::kUtm30lx ? 30.0 : 5.6;
+  scoring.map.visibility.laser_range_m = laser_reach_m(scenario_.laser);
   const report::ScoredRun scored = report::score_run(rec, scoring);
   for (const std::string* error : {&scored.map_error, &scored.path_error})
     if (!error->empty()) record_->event(sim_end_s_, "report_error", {{"reason", *error}});

@@ -3,5 +3,5 @@ icam_test(rig_sim_determinism_test SOURCES determinism_test.cpp LIBS LABELS miss
 add_dependencies(rig_sim_determinism_test benchrig)
 
 # The port plan (which port each wire gets, and the usage errors), the latency figures, the
-# wire on a serial port following the twin's bit rate.
-icam_test(rig_sim_unit_test SOURCES port_plan_test.cpp latency_summary_test.cpp wire_serial_test.cpp LIBS rig_sim LABELS rig)
+# wire on a serial port following the twin's bit rate, the scenario laser's model table.
+icam_test(rig_sim_unit_test SOURCES port_plan_test.cpp latency_summary_test.cpp wire_serial_test.cpp laser_model_test.cpp LIBS rig_sim LABELS rig)
