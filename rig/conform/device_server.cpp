@@ -19,6 +19,12 @@ constexpr double kBitsPerByte = 10.0;     // 8N1
 constexpr double kIdleCreditS = 0.002;
 constexpr auto kFlushTimeout = std::chrono::seconds(2);  // the old rate's bytes must go
 
+void remember(std::deque<std::chrono::steady_clock::time_point>& times,
+              std::chrono::steady_clock::time_point t) {
+  times.push_back(t);
+  if (times.size() > kLineTimesKept) times.pop_front();
+}
+
 }  // namespace
 
 DeviceServer::DeviceServer(devices::SerialDevice& device, transport::PtyLink& link,
@@ -43,11 +49,21 @@ void DeviceServer::stop() {
   if (thread_.joinable()) thread_.join();
 }
 
+std::optional<double> DeviceServer::reply_ms_after(std::chrono::steady_clock::time_point sent) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto in = std::lower_bound(reads_.begin(), reads_.end(), sent);
+  if (in == reads_.end()) return std::nullopt;
+  const auto out = std::lower_bound(writes_.begin(), writes_.end(), *in);
+  if (out == writes_.end()) return std::nullopt;
+  return std::chrono::duration<double, std::milli>(*out - *in).count();
+}
+
 void DeviceServer::flush_blocking(std::vector<uint8_t>& pending) {
   const auto deadline = std::chrono::steady_clock::now() + kFlushTimeout;
   size_t done = 0;
   while (done < pending.size()) {
     const size_t w = link_.write({pending.data() + done, pending.size() - done});
+    if (w > 0) remember(writes_, std::chrono::steady_clock::now());
     done += w;
     stats_.bytes_to_client += w;
     if (w == 0) {
@@ -93,9 +109,10 @@ void DeviceServer::loop() {
       std::lock_guard<std::mutex> lock(mutex_);
       if (before_advance_) before_advance_(t);
       sync_bit_rate(pending);
-      for (;;) {
+      for (bool first = true;; first = false) {
         const size_t n = link_.read_available(in);
         if (n == 0) break;
+        if (first) remember(reads_, std::chrono::steady_clock::now());
         stats_.bytes_from_client += n;
         if (tap_) tap_({in.data(), n}, t);
         device_.receive({in.data(), n}, t);
@@ -127,6 +144,7 @@ void DeviceServer::loop() {
       const size_t allowed = std::min(pending.size(), static_cast<size_t>(credit_bytes));
       if (allowed > 0) {
         const size_t w = link_.write({pending.data(), allowed});
+        if (w > 0) remember(writes_, std::chrono::steady_clock::now());
         stats_.bytes_to_client += w;
         // What the link refused is lost (the client stopped reading: an overrun), so that
         // neither a backlog nor the credit for it builds up.

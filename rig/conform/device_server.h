@@ -15,12 +15,22 @@
 // Nobody listening: on a pty whose clients all closed it, what the device sends is lost (a
 // UART with nobody at the other end), so a client that comes back is not fed a backlog.
 // Bytes a link refuses (a client that stopped reading) are lost too, as in an overrun.
+//
+// Reply times at the device's side of the line (reply_ms_after): a client at the other end of
+// a pty times a reply from its write to its read, and that includes the kernel's delivery both
+// ways: each direction's bytes reach the reader only when a kernel worker has run the pty's
+// flush (flush_to_ldisc on the events_unbound workqueue). On a loaded machine that worker
+// waits for a CPU like any task: 227 ms once under six CPU hogs on the 2-core box (perf,
+// workqueue and sched tracepoints), a 233 ms late reply at the client, 2.3 ms at the device.
+// The server sees its own reads and writes, so it can tell what the device did.
 #pragma once
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <mutex>
+#include <optional>
 #include <span>
 #include <thread>
 
@@ -39,6 +49,11 @@ struct DeviceServerStats {
   uint64_t rate_changes = 0;          // the line's rate changed (either way of setting it)
   uint64_t client_opens = 0;          // the line went from no client to one (any link but a pty: once)
 };
+
+// How many of the latest reads and writes the server remembers for reply_ms_after(): a
+// conformance suite asks right after each reply, so a few seconds' worth is plenty (the loop
+// makes at most one read and one write a millisecond).
+constexpr size_t kLineTimesKept = 8192;
 
 class DeviceServer {
  public:
@@ -73,6 +88,12 @@ class DeviceServer {
   void set_receive_tap(std::function<void(std::span<const uint8_t>, double)> tap) {
     tap_ = std::move(tap);
   }
+  // ms from the first bytes the server read from the client at or after `sent` (steady
+  // clock: the client's time just before it wrote its command) to the first bytes it then
+  // wrote to the client: the device's reply time (its latency, its pacing, the server's
+  // 1 ms loop), without the kernel's delivery to either side. nullopt while nothing was read
+  // since `sent`, or nothing written since.
+  std::optional<double> reply_ms_after(std::chrono::steady_clock::time_point sent) const;
   // The server's simulated time now (wall-clock seconds since start()).
   double now_s() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
@@ -96,6 +117,8 @@ class DeviceServer {
   std::atomic<bool> failed_{false};
   std::string failure_;
   DeviceServerStats stats_;
+  // When the loop read from and wrote to the link (the latest kLineTimesKept each).
+  std::deque<std::chrono::steady_clock::time_point> reads_, writes_;
   uint32_t rate_ = 0;  // the line's rate the device was last told
   bool had_client_ = false;
 };

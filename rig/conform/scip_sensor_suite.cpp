@@ -17,6 +17,9 @@ using scipwire::Reply;
 using Ms = std::chrono::duration<double, std::milli>;
 
 constexpr uint32_t kTimerModulo = 1u << 24;  // scip2.md: 24-bit millisecond timer
+// Where the timing check measured (ScipSensorOptions::device_reply_ms), in its name.
+constexpr const char* kAtTheDevice = " (at the device's side of the line)";
+constexpr const char* kAtTheRig = " (at the rig's end of the line)";
 
 const SpecModel kUtm{"utm-30lx",
                      "UTM-30LX",
@@ -68,10 +71,13 @@ class Session {
   // Sends cmd + LF and reads one reply (up to its LF LF or timeout_s).
   Reply command(const std::string& cmd, Body body, double timeout_s = 1.0) {
     buf_.clear();
+    const auto before_write = Clock::now();
     tty_.write_all(cmd + "\n");
     const auto sent = Clock::now();
     Reply r = read_reply(sent, timeout_s);
-    note_latency(cmd, r);
+    std::optional<double> device_ms;
+    if (o_.device_reply_ms && r.first_byte_ms >= 0) device_ms = o_.device_reply_ms(before_write);
+    note_latency(cmd, r, device_ms);
     if (body != Body::kAny) framing(r, cmd, body);
     return r;
   }
@@ -134,9 +140,12 @@ class Session {
     }
   }
 
-  void note_latency(const std::string& cmd, const Reply& r) {
+  // The reply's time: at the device's side when the rig serves it and saw this reply go out,
+  // else at the rig's end (also kept: the slowest, for the message).
+  void note_latency(const std::string& cmd, const Reply& r, std::optional<double> device_ms) {
     ++timed_;
-    const double ms = r.first_byte_ms;
+    const double rig_ms = r.first_byte_ms;
+    const double ms = device_ms ? *device_ms : rig_ms;
     if (ms < 0 || ms > o_.reply_deadline_ms) {
       if (late_++ == 0) {
         late_msg_ =
@@ -146,6 +155,7 @@ class Session {
       }
     }
     if (ms > max_ms_) max_ms_ = ms;
+    if (rig_ms > max_rig_ms_) max_rig_ms_ = rig_ms;
   }
 
   void finish() {
@@ -160,14 +170,19 @@ class Session {
     }
     char limit[32];
     std::snprintf(limit, sizeof limit, "%.0f", o_.reply_deadline_ms);
-    const std::string name = std::string("first byte of a reply within ") + limit + " ms";
+    const bool device_side = static_cast<bool>(o_.device_reply_ms);
+    const std::string name = std::string("first byte of a reply within ") + limit + " ms" +
+                             (device_side ? kAtTheDevice : kAtTheRig);
     if (late_ == 0)
       rep_.pass("timing", name);
     else
       rep_.fail("timing", name,
                 std::to_string(late_) + " of " + std::to_string(timed_) +
                     " replies late (slowest " + std::to_string(static_cast<int>(max_ms_)) +
-                    " ms); first: " + late_msg_,
+                    " ms" +
+                    (device_side ? ", at the rig's end " + std::to_string(static_cast<int>(max_rig_ms_)) + " ms"
+                                 : std::string()) +
+                    "); first: " + late_msg_,
                 late_bytes_);
   }
 
@@ -217,7 +232,7 @@ class Session {
   uint32_t rate_ = 115200;
   std::vector<std::pair<std::string, Tally>> framing_;
   size_t timed_ = 0, late_ = 0;
-  double max_ms_ = 0;
+  double max_ms_ = 0, max_rig_ms_ = 0;
   std::string late_msg_, late_bytes_;
 };
 

@@ -4,6 +4,8 @@
 // own reading of the specification, never with protocol/scip.
 #pragma once
 #include <cstdint>
+#include <functional>
+#include <optional>
 #include <string>
 
 #include "rig/conform/report.h"
@@ -31,6 +33,13 @@ struct ScipSensorOptions {
   double wrap_window_s = 20.0;       // the 24-bit wrap is checked when it is this close
   double range_tolerance_mm = 60.0;  // between two scans of a still scene (noise)
   double consistent_fraction = 0.9;  // of steps valid in both that must agree within it
+  // When the rig serves the device itself (DeviceServer::reply_ms_after, given the time just
+  // before a command was written): the reply's time at the device's side of the line. The
+  // timing check is then made on it, and named so; without it (a sensor on a port, a twin in
+  // another process) the check times the reply at the rig's end, which includes the kernel's
+  // delivery of the bytes both ways (device_server.h: under load, a pty's flush worker can
+  // wait hundreds of ms for a CPU).
+  std::function<std::optional<double>(Clock::time_point)> device_reply_ms;
 };
 
 // Runs every check on an open line; never throws for a non-conforming sensor (that is a

@@ -3,7 +3,8 @@
 //   reply has gone at the old rate, the port takes the new one; RS takes it back; a board at
 //   the wrong rate is not understood; the USB model never changes the port's rate;
 // - a pty whose client closed it: what the twin sends meanwhile is lost, so the next client
-//   is not handed a backlog.
+//   is not handed a backlog;
+// - the reply time at the device's side of the line leaves out how late the client read.
 #include "rig/conform/device_server.h"
 
 #include <gtest/gtest.h>
@@ -141,6 +142,36 @@ TEST(DeviceServerPty, WhatIsSentWithNobodyListeningIsLostNotQueued) {
   server.stop();
   EXPECT_FALSE(server.failed());
   EXPECT_EQ(server.stats().client_opens, 2u);  // the first client and the one that came back
+}
+
+// A client that reads 300 ms late (what a pty's flush worker waiting for a CPU does to the
+// bytes) sees a 300 ms reply; the server saw the twin answer within its 2 ms latency, its 1 ms
+// loop and the line's pacing.
+TEST(DeviceServerPty, ReplyTimeAtTheDeviceSideLeavesOutALateRead) {
+  hk::HokuyoDevice dev = make_device("utm-30lx");
+  rig::transport::PtyLink link(link_path("reply_time"), 115200);
+  rig::conform::DeviceServer server(dev, link);
+  server.start();
+  rig::conform::TtyClient c(link.link_path().string(), 115200);
+  const auto before = Clock::now();
+  EXPECT_FALSE(server.reply_ms_after(before).has_value());  // nothing sent yet
+  c.write_all("VV\n");
+  const auto sent = Clock::now();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  std::string got;
+  const auto first = c.read_until(got, Clock::now() + std::chrono::seconds(2),
+                                  [](const std::string& b) { return b.find("\n\n") != std::string::npos; });
+  ASSERT_NE(got.find("VV\n00P\n"), std::string::npos);
+  const double client_ms = std::chrono::duration<double, std::milli>(first - sent).count();
+  EXPECT_GE(client_ms, 300.0);
+  const std::optional<double> device_ms = server.reply_ms_after(before);
+  ASSERT_TRUE(device_ms.has_value());
+  EXPECT_GE(*device_ms, 2.0);   // the twin's reply latency (HokuyoOptions::reply_latency_s)
+  EXPECT_LT(*device_ms, 100.0);
+  // Nothing read since the reply: no reply time after it either.
+  EXPECT_FALSE(server.reply_ms_after(Clock::now()).has_value());
+  server.stop();
+  EXPECT_FALSE(server.failed());
 }
 
 }  // namespace

@@ -23,6 +23,7 @@ std::filesystem::path link_path(const std::string& tag) {
          ("conform_" + tag + "_" + std::to_string(::getpid()));
 }
 
+// The timing check is made on the server's reply times: the rig serves the twin.
 Report run_against(hk::HokuyoOptions o, const std::string& tag) {
   hk::HokuyoDevice dev(o, hk::rectangular_room({}, [](double) {
                          return hk::RoomPose{2.0, 1.5, 0.3};
@@ -35,6 +36,7 @@ Report run_against(hk::HokuyoOptions o, const std::string& tag) {
   rig::conform::ScipSensorOptions so;
   so.model = o.model;
   so.bit_rate = rate;
+  so.device_reply_ms = [&server](auto sent) { return server.reply_ms_after(sent); };
   Report r = rig::conform::run_scip_sensor_suite(tty, so);
   server.stop();
   EXPECT_FALSE(server.failed());
@@ -108,7 +110,8 @@ TEST(ConformScipSensor, QuirkSlowReplyTripsTiming) {
   o.model = "utm-30lx";
   o.quirks.slow_reply_s = 0.2;
   const Report r = run_against(o, "q_slow");
-  EXPECT_EQ(verdict(r, "timing", "first byte of a reply within 140 ms"), Verdict::kFail);
+  EXPECT_EQ(verdict(r, "timing", "first byte of a reply within 140 ms (at the device's side of the line)"),
+            Verdict::kFail);
 }
 
 TEST(ConformScipSensor, CrLfLineEndsTripLfOnly) {
@@ -126,6 +129,8 @@ TEST(ConformScipSensor, CrLfLineEndsTripLfOnly) {
   const Report r = rig::conform::run_scip_sensor_suite(tty, {});
   server.stop();
   EXPECT_TRUE(r.failed());
+  // Without the server's reply times the timing check is made where the rig reads, and says so.
+  EXPECT_NE(r.find("timing", "first byte of a reply within 140 ms (at the rig's end of the line)"), nullptr);
   EXPECT_EQ(verdict(r, "connect", "QT answered 00"), Verdict::kFail);
   EXPECT_EQ(verdict(r, "framing", "LF only (no CR)"), Verdict::kFail);
 }
