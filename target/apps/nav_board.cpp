@@ -111,6 +111,7 @@ void NavBoard::check_vehicle_state(uint32_t now_ms) {
   if (states == states_checked_ || v == nullptr) return;
   states_checked_ = states;
   health_.on_state(v->altitude_mm, v->climb_rate_mm_s, v->battery_mv, now_ms);
+  attitude_mean_.add(mrad_to_rad(v->roll_mrad), mrad_to_rad(v->pitch_mrad));
 }
 
 void NavBoard::send_nav_faults(uint32_t now_ms) {
@@ -172,7 +173,9 @@ void NavBoard::control_period(uint32_t now_ms) {
   const bool vehicle_ok = vehicle_.vehicle_link_ok() && v != nullptr;
   const bool pose_ok = have_pose_ && (now_ms - pose_rx_ms_) < boardlink::kPoseTimeoutMs;
   const bool manual = vehicle_ok && v->transmitter == quadlink::TransmitterState::kOverride;
-  const nav::NavInput in = nav_input(now_ms, manual);
+  nav::NavInput in = nav_input(now_ms, manual);
+  // The period's mean attitude rather than its last sample (control/attitude_mean.h).
+  if (in.attitude_valid) attitude_mean_.take(&in.roll_rad, &in.pitch_rad);
 
   if (!started_) {
     // Take off only once the SLAM board gives a pose and the vehicle answers.

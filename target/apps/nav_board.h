@@ -25,6 +25,7 @@
 #include "target/drivers/framed_port/framed_port.h"
 #include "target/control/flight_controller.h"
 #include "target/drivers/quadlink/quadlink_client.h"
+#include "target/control/attitude_mean.h"
 #include "target/hal/clock.h"
 #include "target/hal/uart.h"
 #include "target/nav/autopilot.h"
@@ -84,6 +85,7 @@ class NavBoard final : private boardlink::Handler {
   Period faults_;
   VehicleHealth health_;
   uint32_t states_checked_ = 0;     // VehicleStates VehicleHealth has seen
+  control::AttitudeMean attitude_mean_;  // the attitudes reported since the last control period
   float altitude_ref_m_ = 0.0f;     // the altitude setpoint of the last period
   BlindBrake brake_;
   bool pose_was_ok_ = false;        // the last period had a pose

@@ -4,6 +4,7 @@ icam_firmware_library(icam_target_control
   pid_axis.cpp
   dead_zone.cpp
   velocity_estimator.cpp
+  attitude_mean.cpp
   horizontal_cascade.cpp
   flight_controller.cpp
   param_check.cpp)

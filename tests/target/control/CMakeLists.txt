@@ -9,5 +9,6 @@ icam_test(target_control_tests
     handover_test.cpp
     param_check_test.cpp
     velocity_estimator_test.cpp
+    attitude_mean_test.cpp
   LIBS icam_target_control
   LABELS target)
