@@ -151,6 +151,7 @@ nav::NavInput NavBoard::nav_input(uint32_t now_ms, bool manual) const {
   in.attitude_valid = v != nullptr;
   in.pose_stamp_ms = pose_.stamp_ms;
   in.pose_stamped = true;
+  in.pose_age_ms = (now_ms - pose_rx_ms_) + params_.pose_latency_ms;
   in.roll_rad = v != nullptr ? mrad_to_rad(v->roll_mrad) : 0.0f;
   in.pitch_rad = v != nullptr ? mrad_to_rad(v->pitch_mrad) : 0.0f;
   in.manual = manual;

@@ -38,6 +38,12 @@ struct NavBoardParams {
   uint32_t control_period_ms = 200;     // ms: the paper's 5 Hz
   uint32_t vehicle_timeout_ms = 500;    // ms: quadlink README "Link loss", ICAM side
   uint32_t walls_fresh_ms = 450;        // ms: a wall report older than this is not fresh
+  // ms, range [0, 1000]: from a pose's scan (its stamp, on the SLAM board's clock) to the
+  // pose's arrival here; with the time since the arrival it is the pose's age, which the
+  // velocity estimator needs to compare the pose's velocity with its own over the same
+  // interval (control/velocity_estimator.h). The boards' clocks are not synchronised, so it is
+  // a parameter: the scan's transfer plus the SLAM step.
+  uint32_t pose_latency_ms = 0;
   uint32_t start_delay_ms = 1000;       // ms: wait for the first pose and state before take-off
   uint32_t vehicle_line_idle_ms = 20;   // ms: > one 106 B frame at 57600 8N1 (18.4 ms)
   VehicleHealthParams health{};         // barometer, battery and pilot checks

@@ -32,6 +32,10 @@ struct Measurement {
   // the stamps' interval. stamped false: every period is a new position.
   uint32_t stamp_ms = 0;
   bool stamped = false;
+  // How long ago (ms, this board's clock) the pose's scan was taken, as of this period: the
+  // velocity estimator compares the pose's velocity with its own estimate over the same
+  // interval, not with the current one (velocity_estimator.h). 0: taken now.
+  uint32_t pose_age_ms = 0;
 };
 
 // World-frame setpoint. The horizontal part is a position plus a velocity feed-forward:

@@ -23,6 +23,17 @@
 // towards the speed the tilt sustains. Without the attitude (no vehicle state) the measured
 // axes fall back to the differenced pose alone, the unmeasured ones only decay by friction.
 // The first pose that measures an axis again starts its difference afresh.
+//
+// The pose's velocity is old: it is the mean over the two scans' interval (~400 ms with the
+// URG-04LX), and the later scan is itself some 300 ms old when the pose is used. Compared with
+// the current estimate, it pulls the estimate back towards the velocity of half a second ago:
+// in the hall, stopping before a turn, the estimate lagged the vehicle by 0.3 s at 0.63 of its
+// amplitude, a limit cycle that never met the stop test (75 s of hover). With
+// match_pose_window the gap is taken against the estimator's own mean over the same interval
+// (a ring of its past estimates, placed on its clock by the pose's age), and the correction
+// is added to the ring as well, so the next pose's window does not count it twice.
+// A window older than the ring, or between two of its entries, falls back to the current
+// estimate (counted: unmatched_poses()).
 #pragma once
 #include <stdint.h>
 
@@ -47,6 +58,9 @@ struct VelocityEstimatorParams {
   // into the wall; 0.4 and 0.6 hold it; 1 (the difference alone) shook the vehicle across
   // the hall with the URG-04LX's pose every ~400 ms.
   float pose_velocity_gain = 0.4f;
+  // Compare each pose's velocity with the estimate's own mean over the pose's interval (true)
+  // or with the current estimate (false: a lag of the pose's age plus half its interval).
+  bool match_pose_window = true;
 };
 
 // One period's input is the controllers' Measurement (control_types.h): the SLAM position and
@@ -66,6 +80,13 @@ class VelocityEstimator {
   // The axis' velocity is dead reckoning this period (its position is not measured).
   bool x_dead_reckoning() const { return !x_.measured; }
   bool y_dead_reckoning() const { return !y_.measured; }
+  // Poses whose interval the ring did not cover (too old, or shorter than a period): their
+  // gap was taken against the current estimate.
+  uint32_t unmatched_poses() const { return unmatched_poses_; }
+
+  // Periods of past estimates kept: 3.2 s at 5 Hz, beyond any pose's age plus interval that
+  // the pose timeout (boardlink) lets through.
+  static constexpr uint8_t kHistoryPeriods = 16;
 
  private:
   struct Axis {
@@ -75,14 +96,29 @@ class VelocityEstimator {
     bool last_pose_measured = false;  // the previous pose measured this axis (its difference counts)
     explicit Axis(float filter_s) : diff(filter_s) {}
   };
+  // The estimates of past periods, on the estimator's own clock (the sum of its periods).
+  struct History {
+    uint32_t t_ms[kHistoryPeriods] = {};
+    float vx_mps[kHistoryPeriods] = {};
+    float vy_mps[kHistoryPeriods] = {};
+    uint8_t next = 0;
+    uint8_t count = 0;
+  };
   void propagate(Axis& a, float accel_mps2, float dt_s);
-  void correct(Axis& a, float position_m, bool measured, bool attitude, bool new_position, float position_dt_s);
+  // The velocity the pose's interval is compared with: the ring's mean over it, or the current.
+  float estimate_over(const Axis& a, const float* ring_mps, uint32_t t0_ms, uint32_t t1_ms, bool* matched) const;
+  void correct(Axis& a, float* ring_mps, float position_m, bool measured, bool attitude, bool new_position,
+               float position_dt_s, uint32_t t0_ms, uint32_t t1_ms);
+  void record();
 
   VelocityEstimatorParams params_;
   Axis x_;
   Axis y_;
   uint32_t last_stamp_ms_ = 0;
   bool have_stamp_ = false;
+  History history_;
+  uint32_t clock_ms_ = 0;
+  uint32_t unmatched_poses_ = 0;
 };
 
 }  // namespace icam::control

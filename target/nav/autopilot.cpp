@@ -32,6 +32,7 @@ AutopilotOutput Autopilot::step(const NavInput& in_raw, float dt_s, const contro
   m.attitude_valid = in.attitude_valid;
   m.stamp_ms = in.pose_stamp_ms;
   m.stamped = in.pose_stamped;
+  m.pose_age_ms = in.pose_age_ms;
   if (!out.nav.commanding) {
     controller_.observe(m, dt_s);
     vehicle_sticks_ = pilot_sticks != nullptr ? *pilot_sticks : controller_.hover_sticks();

@@ -68,6 +68,7 @@ struct NavInput {
   bool attitude_valid = false;
   uint32_t pose_stamp_ms = 0;  // the SLAM pose's scan stamp (ms, wraps)
   bool pose_stamped = false;
+  uint32_t pose_age_ms = 0;    // ms: how long ago that scan was taken (control::Measurement)
   // The controllers' velocity estimate (the autopilot fills it in): the follower's stop test
   // uses it when valid. Its own difference of the pose reads 2v, 0, 2v, 0 when the pose comes
   // every other period (the URG-04LX), and the SLAM's centimetres of noise over 0.2 s: a

@@ -146,6 +146,79 @@ TEST(VelocityEstimator, TheCorrectionWhenMeasuredAgainIsNoSpeed) {
   EXPECT_FALSE(ve.x_dead_reckoning());
 }
 
+// A braking from cruise with x measured (the stop before a turn): a scan every 400 ms, its
+// pose used 400 ms after the scan (the URG-04LX's transfer and the SLAM step), the attitude
+// exact. Returns the worst error of the estimate while the vehicle brakes and drifts on, and
+// counts unmatched poses.
+struct StopRun {
+  double worst_mps = 0.0;
+  uint32_t unmatched = 0;
+};
+
+StopRun stop_with_old_poses(bool match_pose_window) {
+  constexpr int kScanPeriods = 2;   // a scan every 400 ms
+  constexpr int kDelayPeriods = 2;  // its pose is used 400 ms later
+  control::VelocityEstimatorParams params;
+  params.match_pose_window = match_pose_window;
+  VelocityEstimator ve(params);
+  Ar100bTestModel model;
+  model.state().vx_mps = 0.3;
+  model.state().pitch_cmd = std::atan(0.495 * 0.3 * 0.3 / kG);  // the tilt that holds 0.3 m/s
+  double scan_x_m[70] = {};
+  StopRun r;
+  constexpr int kBrakeAt = 40;     // 8 s of cruise: the estimate has converged from 0
+  for (int k = 0; k < 70; ++k) {  // then the braking and 5 s on
+    const float cruise = static_cast<float>(model.state().pitch_cmd / model.params().max_tilt_rad);
+    const float brake = -0.25f;  // 0.6 s of it: from +0.3 m/s to about -0.1
+    const control::Sticks u{k < kBrakeAt ? cruise : (k < kBrakeAt + 3 ? brake : 0.0f), 0.0f, 0.15f, 0.0f};
+    for (int i = 0; i < kPhysicsStepsPerPeriod; ++i) model.step(u, kPhysicsDt_s);
+    scan_x_m[k] = model.state().x_m;
+    const int scan = ((k - kDelayPeriods) / kScanPeriods) * kScanPeriods;  // the newest pose usable now
+    VelocityInput in;
+    in.x_m = static_cast<float>(scan_x_m[scan < 0 ? 0 : scan]);
+    in.y_m = 0.0f;
+    in.stamp_ms = static_cast<uint32_t>((scan < 0 ? 0 : scan) * 200);
+    in.stamped = true;
+    in.pose_age_ms = static_cast<uint32_t>((k - (scan < 0 ? 0 : scan)) * 200);
+    report_attitude(model.state(), &in);
+    ve.update(in, kControlDt_s);
+    if (k >= kBrakeAt) r.worst_mps = std::max(r.worst_mps, std::fabs(ve.vx_mps() - model.state().vx_mps));
+  }
+  EXPECT_LT(model.state().vx_mps, 0.0);  // it did brake: the test has a change to follow
+  r.unmatched = ve.unmatched_poses();
+  return r;
+}
+
+TEST(VelocityEstimator, AnOldPoseIsComparedWithTheEstimateOverItsOwnInterval) {
+  const StopRun matched = stop_with_old_poses(true);
+  const StopRun current = stop_with_old_poses(false);
+  std::printf("[figures] braking from 0.3 m/s, poses 400 ms old: worst error %.3f m/s matched, %.3f m/s against the "
+              "current estimate\n",
+              matched.worst_mps, current.worst_mps);
+  // The model is exact here: matched, an old pose agrees with what the estimate was then and
+  // pulls little (what is left is the period's held attitude while the tilt swings); against
+  // the current estimate it drags the braking back towards the cruise of half a second ago.
+  EXPECT_LT(matched.worst_mps, 0.08);
+  EXPECT_GT(current.worst_mps, 2.5 * matched.worst_mps);
+  EXPECT_EQ(matched.unmatched, 0u);
+}
+
+TEST(VelocityEstimator, APoseOlderThanTheRingFallsBackToTheCurrentEstimateAndIsCounted) {
+  VelocityEstimator ve;
+  for (int k = 0; k < 30; ++k) {
+    VelocityInput in;
+    in.x_m = 0.06f * static_cast<float>(k);  // 0.3 m/s, a pose each period
+    in.stamp_ms = static_cast<uint32_t>(k * 200);
+    in.stamped = true;
+    in.pose_age_ms = 200u * (VelocityEstimator::kHistoryPeriods + 2u);  // beyond the ring
+    in.attitude_valid = true;
+    ve.update(in, kControlDt_s);
+  }
+  // Each usable pose was counted, and the pull still worked (against the current estimate).
+  EXPECT_GE(ve.unmatched_poses(), 25u);
+  EXPECT_NEAR(ve.vx_mps(), 0.3f, 0.05f);
+}
+
 TEST(PidAxis, HoldingTheIntegralKeepsItWhereItIs) {
   control::PidAxis pid(control::PidAxisParams{0.5f, 0.5f, 0.0f, 0.0f, -1.0f, 1.0f});
   pid.step(1.0f, 0.0f, 0.2f);
