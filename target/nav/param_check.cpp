@@ -61,6 +61,7 @@ ParamIssue check(const WallFollowerParams& p) {
   ICAM_RETURN_IF_BAD(check_range(p.settle_yaw_rate_rps, 0.01f, 0.5f, "nav.settle_yaw_rate_rps"));
   ICAM_RETURN_IF_BAD(check_range(p.settle_speed_mps, 0.02f, 0.5f, "nav.settle_speed_mps"));
   ICAM_RETURN_IF_BAD(check_range(as_float(p.settle_periods), 1.0f, 50.0f, "nav.settle_periods"));
+  ICAM_RETURN_IF_BAD(check_range(p.max_stop_s, 2.0f, 60.0f, "nav.max_stop_s"));
   ICAM_RETURN_IF_BAD(check_range(as_float(p.rearm_periods), 1.0f, 50.0f, "nav.rearm_periods"));
   ICAM_RETURN_IF_BAD(check_range(p.resume_hold_s, 0.0f, 10.0f, "nav.resume_hold_s"));
   ICAM_RETURN_IF_BAD(check_range(p.max_blind_s, 0.2f, 10.0f, "nav.max_blind_s"));

@@ -110,6 +110,7 @@ void WallFollower::begin_turn(const NavInput& in, MissionPhase turn, float hold_
   phase_ = turn;
   stage_ = Stage::kStopping;
   settle_count_ = 0;
+  stop_ms_ = 0;
   const Frame f = frame();
   hold_ = Setpoint{};
   hold_.x_m = f.ax * hold_along + f.nx * line_cross_m_;
@@ -198,8 +199,17 @@ void WallFollower::step_follow(const NavInput& in, NavOutput* out) {
   out->setpoint = follow_setpoint(in);
 }
 
-void WallFollower::step_turn(const NavInput& in, NavOutput* out) {
-  if (stage_ == Stage::kStopping && settled_stop(in)) {
+void WallFollower::step_turn(const NavInput& in, float dt_s, NavOutput* out) {
+  bool stopped = false;
+  if (stage_ == Stage::kStopping) {
+    stop_ms_ += to_ms(dt_s);
+    stopped = settled_stop(in);
+    if (!stopped && stop_ms_ >= to_ms(params_.max_stop_s)) {
+      ++stop_timeouts_;  // never settled: turn anyway rather than hover for good
+      stopped = true;
+    }
+  }
+  if (stopped) {
     stage_ = Stage::kRotating;
     settle_count_ = 0;
     const int8_t turn = phase_ == MissionPhase::kTurnRightOnSpot ? kRightTurn : kLeftTurn;
@@ -287,11 +297,11 @@ NavOutput WallFollower::step_valid(const NavInput& in, float dt_s) {
       if (stage_ == Stage::kToEdge) {
         step_follow(in, &out);
       } else {
-        step_turn(in, &out);
+        step_turn(in, dt_s, &out);
       }
       break;
     case MissionPhase::kTurnRightOnSpot:
-      step_turn(in, &out);
+      step_turn(in, dt_s, &out);
       break;
     case MissionPhase::kDone:
       out.setpoint = hold_setpoint();

@@ -40,6 +40,11 @@ struct WallFollowerParams {
   float settle_yaw_rate_rps = 0.05f;      // range [0.01, 0.5]
   float settle_speed_mps = 0.08f;         // range [0.02, 0.5]
   uint16_t settle_periods = 5;            // range [1, 50]: 1 s within the tolerances
+  // s, range [2, 60]: the stop before a turn lasts at most this long. A speed that never
+  // reads settled (a limit cycle of the velocity loop, a steady draught, a biased estimate)
+  // must not hang the mission in a hover (the hall once held 75 s): past it the turn starts
+  // anyway, and stop_timeouts() counts it. 10 s is five times a normal stop.
+  float max_stop_s = 10.0f;
   uint16_t rearm_periods = 5;             // range [1, 50]: wall seen this long before an
                                           //   opening counts (not the one just turned into)
   float resume_hold_s = 2.0f;             // range [0, 10]: hold after the pilot gives back
@@ -98,6 +103,8 @@ class WallFollower {
   // nothing: the previous output is repeated and the input counted in rejected_inputs().
   NavOutput step(const NavInput& in, float dt_s);
   uint32_t rejected_inputs() const { return rejected_inputs_; }
+  // Stops before a turn that had not settled after max_stop_s (the turn started anyway).
+  uint32_t stop_timeouts() const { return stop_timeouts_; }
   // Ends the mission now for a reason from outside the exploration (a critical battery):
   // from the next step() on it holds where the vehicle is, as after any other end (kDone),
   // and reports `reason`. A mission already over keeps its reason.
@@ -132,7 +139,7 @@ class WallFollower {
   control::Setpoint follow_setpoint(const NavInput& in) const;
   control::Setpoint hold_setpoint() const;
   void step_follow(const NavInput& in, NavOutput* out);
-  void step_turn(const NavInput& in, NavOutput* out);
+  void step_turn(const NavInput& in, float dt_s, NavOutput* out);
 
   WallFollowerParams params_;
   MissionEnd end_;
@@ -154,6 +161,8 @@ class WallFollower {
   uint16_t wall_seen_periods_ = 0;
   bool opening_armed_ = false;
   uint16_t settle_count_ = 0;
+  int32_t stop_ms_ = 0;  // time in the stopping stage of this turn
+  uint32_t stop_timeouts_ = 0;
   int32_t blind_ms_ = 0;
   bool manual_ = false;
   bool started_ = false;

@@ -28,6 +28,12 @@ TEST(NavParamCheck, BadValuesAreNamed) {
   EXPECT_EQ(check(p).error, ParamError::kNotFinite);
 
   p = WallFollowerParams{};
+  p.max_stop_s = 1.0f;  // shorter than a normal stop (settle_periods alone is 1 s)
+  issue = check(p);
+  EXPECT_EQ(issue.error, ParamError::kOutOfRange);
+  EXPECT_EQ(std::string(issue.field), "nav.max_stop_s");
+
+  p = WallFollowerParams{};
   p.end.return_radius_m = 4.0f;
   p.end.leave_distance_m = 3.0f;
   issue = check(p);

@@ -219,6 +219,47 @@ TEST(WallFollowerLogic, StopSettlesOnTheGivenVelocityNotOnThePoseDifference) {
   }
 }
 
+// A stop whose speed never reads settled (the hall: the velocity loop in a limit cycle at
+// 0.1 m/s held the vehicle 75 s before a turn) turns after max_stop_s anyway, and counts it.
+TEST(WallFollowerLogic, AStopThatNeverSettlesTurnsAfterMaxStopAndIsCounted) {
+  WallFollowerParams p;
+  auto f = following(at(5.0f, 0, 0), p);
+  NavInput in = at(5.0f, 0, 0);
+  in.walls.front_valid = true;
+  in.walls.front_m = 1.7f;
+  NavOutput out = f.step(in, kDt);
+  ASSERT_EQ(out.phase, MissionPhase::kTurnRightOnSpot);
+  const int max_periods = static_cast<int>(std::lround(p.max_stop_s / kDt));
+  int periods = 0;  // stopping periods after the one that began the turn
+  while (out.setpoint.yaw_rad == 0.0f && periods < 2 * max_periods) {
+    NavInput swaying = at(5.6f, 0, 0);
+    swaying.velocity_valid = true;
+    swaying.vx_mps = (periods % 4 < 2) ? 0.1f : -0.1f;  // above settle_speed_mps, both ways
+    out = f.step(swaying, kDt);
+    ++periods;
+  }
+  EXPECT_EQ(periods, max_periods) << "the turn starts at max_stop_s, not before, not later";
+  EXPECT_NEAR(out.setpoint.yaw_rad, -control::kHalfPi, 1e-6f);
+  EXPECT_TRUE(out.turning);
+  EXPECT_EQ(f.stop_timeouts(), 1u);
+}
+
+TEST(WallFollowerLogic, AStopThatSettlesIsNoTimeout) {
+  auto f = following(at(5.0f, 0, 0));
+  NavInput in = at(5.0f, 0, 0);
+  in.walls.front_valid = true;
+  in.walls.front_m = 1.7f;
+  NavOutput out = f.step(in, kDt);
+  for (int i = 0; i < 20 && out.setpoint.yaw_rad == 0.0f; ++i) {
+    NavInput still = at(5.6f, 0, 0);
+    still.velocity_valid = true;
+    still.vx_mps = 0.01f;
+    out = f.step(still, kDt);
+  }
+  EXPECT_NEAR(out.setpoint.yaw_rad, -control::kHalfPi, 1e-6f);
+  EXPECT_EQ(f.stop_timeouts(), 0u);
+}
+
 TEST(WallFollowerLogic, NoWallReportsForTooLongHolds) {
   auto f = following(at(0, 0, 0));
   NavInput stale = at(1.0f, 0, 0);
