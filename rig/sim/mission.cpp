@@ -56,6 +56,11 @@ void on_signal(int sig) { g_signal = sig; }
 
 constexpr double kTruthPeriodS = 0.02;      // s: ground truth at 50 Hz (the issue asks >= 50 Hz)
 constexpr double kMissionGraceS = 2.0;      // s: after "mission complete", let the last map arrive
+// s: the grace is extended, up to this, while the ground station's copy of the map is out of
+// sync (a snapshot being resent over a damaged telemetry wire): a ground station waits for
+// the resend rather than score half a map (faults_exp1_byte_errors once ended 2 s after the
+// mission with the south wall's line still missing).
+constexpr double kMissionGraceMaxS = 10.0;
 constexpr double kProgressPeriodS = 1.0;    // s of wall time between progress lines
 constexpr double kPartialReportPeriodS = 5.0;  // s of simulated time between interim reports
 constexpr double kPoseGapS = 0.5;  // s: 2.5 periods of the 5 Hz pose: a gap in the stream, not jitter
@@ -138,6 +143,13 @@ class Mission {
   // and reopens a new pair behind the same path when the cable is plugged back.
   void set_cable(const std::string& wire, bool connected, double t_s);
   void tick(double t0_s, double t1_s);
+  // The run is over after the mission: the grace has passed and the ground station's map is
+  // in sync, or the longest grace has passed.
+  bool grace_over(double t_s) const {
+    if (!mission_complete_s_) return false;
+    const double since_s = t_s - *mission_complete_s_;
+    return since_s >= kMissionGraceS && (ground_->map_in_sync() || since_s >= kMissionGraceMaxS);
+  }
   void advance_to(double t1_s);
   // Wall clock: the rig runs in real time against a firmware it did not start.
   double run_wall_clock();
@@ -630,7 +642,7 @@ int Mission::run() {
       tick(t_s, t1);
       t_s = t1;
       if (!physics_->crashes().empty()) break;  // a crash ends the run: it has failed
-      if (mission_complete_s_ && t_s >= *mission_complete_s_ + kMissionGraceS) break;
+      if (grace_over(t_s)) break;
       if (t_s >= scenario_.time_limit_s) {
         record_->event(t_s, "time_limit");
         break;
@@ -912,7 +924,7 @@ double Mission::run_wall_clock() {
         record_board_progress(t_s);
       }
       if (!physics_->crashes().empty()) break;
-      if (mission_complete_s_ && t_s >= *mission_complete_s_ + kMissionGraceS) break;
+      if (grace_over(t_s)) break;
       if (t_s >= scenario_.time_limit_s) {
         record_->event(t_s, "time_limit");
         break;
