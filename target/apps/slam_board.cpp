@@ -154,6 +154,15 @@ void SlamBoard::process_scan(uint32_t now_ms) {
   heading_quality_ = percent(heading.quality);
   const float yaw_rad = heading_.yaw_rad();
 
+  const bool at_flight_altitude = nav_fresh && nav_.phase != boardlink::FlightPhase::kOnGround &&
+                                  nav_.phase != boardlink::FlightPhase::kTakeOff &&
+                                  nav_.phase != boardlink::FlightPhase::kLanding;
+  if (params_.restart_map_at_flight_altitude && at_flight_altitude && !flight_map_started_) {
+    slam_.reset(slam_.pose());  // keeps the pose the climb was tracked to; the velocity is ~0 in the hover
+    mapped_once_ = false;       // the flight's first map at this scan
+    flight_map_started_ = true;
+  }
+
   // Mapping pauses while the vehicle turns on the spot (paper, section 5), and only runs
   // at the map period; the pose is estimated on every scan for the controllers.
   const bool turning = nav_fresh && nav_.slam_should_pause();

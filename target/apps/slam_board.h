@@ -44,6 +44,13 @@ struct SlamBoardParams {
   nav::WallSensingParams walls{};
   ScanHealthParams scan_health{};  // frozen ranges, stamps that do not advance
   uint32_t map_period_ms = 1000;     // ms, range [200, 5000]: the paper's 1 Hz map update
+  // The map the flight keeps starts at flight altitude. On the ground and while climbing the
+  // laser's plane lies below the flight altitude and sweeps what the vehicle will fly over
+  // (the hall's 0.9 m mat stack, 10 m off, was mapped as a wall from the ground with the
+  // UTM-30LX); that first map only holds the pose through the climb. At the first scan the
+  // nav board reports a phase at altitude (hover, wall follow...) the map restarts from the
+  // pose reached, and is built from there. false: the ground map is kept.
+  bool restart_map_at_flight_altitude = true;
   float initial_yaw_rad = 0.0f;      // rad: the known start heading (the world frame's x axis)
   uint32_t nav_state_timeout_ms = 1000;  // ms: no NavState this long → assume not turning
   uint32_t stats_period_ms = 1000;   // ms: fault counters and mission status to telemetry
@@ -124,6 +131,7 @@ class SlamBoard final : private boardlink::Handler {
   bool have_scan_stamp_ = false;
   uint32_t last_map_ms_ = 0;
   bool mapped_once_ = false;
+  bool flight_map_started_ = false;  // the map restarted at flight altitude (see the params)
   bool started_ = false;
   uint32_t slam_steps_ = 0;
   uint32_t last_cycle_us_ = 0;

@@ -34,18 +34,24 @@ icam_mission(room_pilot_faults room_pilot_faults)
 # The office floor: a 4 m corridor with rooms behind 4 m openings and 1.5 m doors (542 s of
 # flight; its own criteria).
 icam_mission(office office)
-# hall is flown by hand for now (`benchrig run fixtures/scenarios/hall.yaml`): hall (URG-04LX,
-# 5.6 m) completes without collision and meets its heading criterion (the 25° wall is learned
-# beside the axes and measures the heading where it alone is in view: RMS 0.34°, max 1.55°),
-# and since the period's mean attitude and the matched pose window (target/control) it flies
-# the whole loop without the 75 s hover and closes it at ~240 s, but it still fails its map
-# criteria (seed 5: mean error 0.28 m, precision 0.29, recall 0.24; seeds 1-4: mean 0.12-0.26
-# m): the position along the axis no wall within 5.6 m measures is dead reckoning from the
-# attitude, whose floor with the rig's 3 mrad attitude noise is ~0.2 m per minute of flight
-# (attitude_mean_test), and the walls first seen after those stretches (the 11.8 m of the 25°
-# wall above all, where both axes are dead-reckoned) are mapped that far off. Only a wall
-# across the flight direction or loop closing with back-correction takes that out. It joins
-# this list when it passes, rather than sit here failing every CI run.
+# The hall (a wall 25° off axis, clutter below flight altitude) with the paper's 30 m laser,
+# on its own seed and four others.
+icam_mission(hall hall)
+foreach(seed 1 2 3 4)
+  icam_mission(hall_seed${seed} hall SEED ${seed})
+endforeach()
+# hall_urg04lx is flown by hand (`benchrig run fixtures/scenarios/hall_urg04lx.yaml`): the same
+# hall with the URG-04LX (5.6 m) completes without collision and meets its heading criterion
+# (the 25° wall is learned beside the axes and measures the heading where it alone is in view),
+# and flies the whole loop since the period's mean attitude and the matched pose window
+# (target/control), but it fails its map criteria (seed 5: mean error 0.28-0.37 m, precision
+# 0.29, recall 0.24): the position along the axis no wall within 5.6 m measures is dead
+# reckoning from the attitude, whose floor with the rig's 3 mrad attitude noise is ~0.2 m per
+# minute of flight (attitude_mean_test), and the walls first seen after those stretches (the
+# 11.8 m of the 25° wall above all, where both axes are dead-reckoned) are mapped that far off.
+# Loop closing with back-correction (target/slam/loop_closure.h, off by default) finds nothing
+# to close against there. It joins this list when it passes, rather than sit here failing
+# every CI run.
 
 # The README's demo command as written (scripts/demo), on this build: it must fly exp1 and pass.
 add_test(NAME mission.readme_demo

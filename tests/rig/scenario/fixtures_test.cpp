@@ -55,11 +55,11 @@ TEST(Fixtures, EveryShippedScenarioLoads) {
     EXPECT_FALSE(sc.pass_criteria.empty());
     // Every criterion names a metric the report computes, so none fails for a typo.
     for (const auto& c : sc.pass_criteria) EXPECT_TRUE(metrics.count(c.metric)) << c.metric;
-    // Walls stand above the flight altitude (the laser must see them); only the hall has
-    // clutter below it, on purpose.
+    // Walls stand above the flight altitude (the laser must see them); only the hall (with
+    // either laser) has clutter below it, on purpose.
     for (const auto& w : sc.world.walls) {
       if (w.height_m <= sc.mission.altitude_m) {
-        EXPECT_EQ(sc.name, "hall") << w.id;
+        EXPECT_EQ(sc.world_source.name, "hall") << sc.name << ": " << w.id;
       }
     }
   }
@@ -149,7 +149,11 @@ TEST(Fixtures, HallHasOneWall25DegreesOffAxisAndClutterBelowAltitude) {
   }
   EXPECT_EQ(off_axis, 1);
   EXPECT_EQ(clutter, 6 * 4);  // six boxes, four faces each
-  EXPECT_EQ(sc.laser, LaserModel::kUrg04lx);
+  EXPECT_EQ(sc.laser, LaserModel::kUtm30lx);  // the paper's 30 m laser
+  // The same hall with the short laser.
+  const Scenario urg = load_scenario(kScenarios / "hall_urg04lx.yaml");
+  EXPECT_EQ(urg.world_source.name, sc.world_source.name);
+  EXPECT_EQ(urg.laser, LaserModel::kUrg04lx);
 }
 
 TEST(Fixtures, OfficeOpeningsAreWideEnoughAndDoorsAreNot) {

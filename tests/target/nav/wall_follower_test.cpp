@@ -102,7 +102,7 @@ TEST(WallFollowing, TakesOffKeepsTheDistanceAndTurnsRightAtTheEndWall) {
   }
 }
 
-// The hall (fixtures/scenarios/hall.yaml): no wall across the flight direction within reach,
+// The hall (fixtures/scenarios/hall_urg04lx.yaml): no wall across the flight direction within reach,
 // so the SLAM never measures x; the nav board dead-reckons it from the attitude. Before, the
 // velocity loop took the standing x for a measurement and wound up (1.08 m/s into the end
 // wall at 17.6 s); now it cruises at the set speed and stops at the end wall as usual.
