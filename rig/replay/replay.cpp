@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -61,6 +63,9 @@ const ParamEntry kParams[] = {
     ICAM_SLAM_F(map_merge_offset_m), ICAM_SLAM_F(map_merge_gap_m), ICAM_SLAM_F(max_beam_offset_error_m),
     ICAM_SLAM_DEG("breakpoint_incidence_deg", breakpoint_incidence_rad), ICAM_SLAM_DEG("min_incidence_deg", min_incidence_rad),
     ICAM_SLAM_F(end_weight_m), ICAM_SLAM_F(motion_prior_error_per_m),
+    ICAM_SLAM_F(keyframe_measured_growth_mps), ICAM_SLAM_N(loop_min_age_keyframes), ICAM_SLAM_F(loop_search_m),
+    ICAM_SLAM_F(loop_min_support_m), ICAM_SLAM_N(loop_min_lines), ICAM_SLAM_F(loop_max_rival_ratio),
+    ICAM_SLAM_F(loop_min_correction_m), ICAM_SLAM_F(loop_persist_tolerance_m), ICAM_SLAM_F(backcorrect_min_jump_m),
     ICAM_HEAD_F(fit_radius_m), ICAM_HEAD_F(surface_gap_m), ICAM_HEAD_F(fit_min_linearity),
     ICAM_HEAD_F(min_support), ICAM_HEAD_F(min_quality),
     ICAM_HEAD_DEG("max_yaw_change_deg", max_yaw_change_rad), ICAM_HEAD_DEG("track_window_deg", track_window_rad),
@@ -176,6 +181,18 @@ void set_param(ReplayOptions& o, const std::string& name, double value) {
     o.map_period_s = value;
     return;
   }
+  if (name == "slam.loop_closing") {
+    o.slam.loop_closing = value != 0.0;
+    return;
+  }
+  if (name == "slam.loop_both_sides") {
+    o.slam.loop_both_sides = value != 0.0;
+    return;
+  }
+  if (name == "slam.loop_persist_updates") {
+    o.slam.loop_persist_updates = static_cast<uint8_t>(std::clamp(value, 0.0, 255.0));
+    return;
+  }
   if (name == "prediction") {
     o.slam.prediction = value == 0.0 ? icam::slam::Prediction::kZeroMotion : icam::slam::Prediction::kConstantVelocity;
     return;
@@ -195,6 +212,9 @@ double get_param(const ReplayOptions& o, const std::string& name) {
   if (name == "heading_rate_gain") return o.heading_rate_gain;
   if (name == "heading_rate_decay") return o.heading_rate_decay;
   if (name == "map_period_s") return o.map_period_s;
+  if (name == "slam.loop_closing") return o.slam.loop_closing ? 1.0 : 0.0;
+  if (name == "slam.loop_both_sides") return o.slam.loop_both_sides ? 1.0 : 0.0;
+  if (name == "slam.loop_persist_updates") return o.slam.loop_persist_updates;
   if (name == "prediction") return o.slam.prediction == icam::slam::Prediction::kZeroMotion ? 0.0 : 1.0;
   ReplayOptions copy = o;  // the table's accessors take a mutable struct
   for (const ParamEntry& e : kParams) {
@@ -209,7 +229,7 @@ double get_param(const ReplayOptions& o, const std::string& name) {
 }
 
 std::vector<std::string> param_names() {
-  std::vector<std::string> out{"prediction", "heading_rate_gain", "heading_rate_decay", "map_period_s", "track_rotation",
+  std::vector<std::string> out{"prediction", "slam.loop_closing", "slam.loop_both_sides", "slam.loop_persist_updates", "heading_rate_gain", "heading_rate_decay", "map_period_s", "track_rotation",
                                 "heading_rate_horizon_s", "scan_odometry", "scan_odometry.min_quality",
                                 "scan_odometry.peak_ratio", "scan_odometry.peak_flank_m", "scan_odometry.bin_width_m",
                                 "scan_odometry.min_facing_deg", "scan_odometry.max_range_m",
@@ -266,6 +286,16 @@ ReplayOptions real_log_options() {
   // odometry: the axis a corridor does not measure moves with the scans instead of stopping
   // (ACES without odometry 0.695 -> 0.463 m, median 0.237 -> 0.056 m).
   o.scan_odometry = true;
+  // Loop closing with back-correction (target/slam loop_closure.h; off on the board). ACES
+  // without odometry (measured 2026-12-13, corrected trajectory): off 0.502 m; firmware
+  // loop defaults 0.595; a single side allowed (a corridor's end walls are rarely in view
+  // both ways with a 180 deg scanner) and an 8 m search, without the jump back-correction
+  // (on ACES scan odometry keeps most axes "measured", so jumps are noise), 0.436. The
+  // landscape is chaotic (12 m search: 0.617; 60 keyframes of age: 0.506).
+  o.slam.loop_closing = true;
+  o.slam.loop_both_sides = false;
+  o.slam.loop_search_m = 8.0f;
+  o.slam.backcorrect_min_jump_m = 2.0f;
   return o;
 }
 
@@ -326,6 +356,15 @@ ReplayResult replay_offline(const CarmenLog& log, const ReplayOptions& o) {
   heading->reset(static_cast<float>(r.initial_yaw_rad));
   slam->reset(icam::slam::Pose2{0.0f, 0.0f, static_cast<float>(r.initial_yaw_rad)});
 
+  // Keyframes as created (by seq): their time and pose then, to turn the final chain's
+  // corrections into a corrected trajectory.
+  struct KeyframeAtCreation {
+    double t_s;
+    double x_m, y_m;
+  };
+  std::vector<KeyframeAtCreation> created;
+  std::vector<long> step_keyframe;  // per estimate: the newest keyframe's seq then (-1: none)
+
   const auto wall_start = std::chrono::steady_clock::now();
   double last_map_s = -std::numeric_limits<double>::infinity();
   double yaw_rate_radps = 0.0;
@@ -383,6 +422,21 @@ ReplayResult replay_offline(const CarmenLog& log, const ReplayOptions& o) {
     r.scratch_full += s.scratch_full ? 1 : 0;
     r.lines_dropped_full += s.lines_dropped_full;
     r.map_full = r.map_full || s.map_full;
+    r.lines_backcorrected += s.lines_backcorrected;
+    if (std::getenv("ICAM_REPLAY_LOOP_TRACE") != nullptr && s.map_updated) {
+      for (const icam::slam::LoopMatch* lm : {&s.loop_match_x, &s.loop_match_y}) {
+        if (lm->candidates == 0) continue;
+        std::fprintf(stderr, "scan %zu %c found %d corr %.3f support %.2f lines %u both %d rival %.2f cands %u full %d%s\n", i,
+                     lm == &s.loop_match_x ? 'x' : 'y', lm->found, lm->correction_m, lm->support_m, lm->lines,
+                     lm->both_sides, lm->rival_ratio, lm->candidates, lm->candidates_full,
+                     (lm == &s.loop_match_x ? s.loop_x : s.loop_y) ? " CLOSED" : "");
+      }
+    }
+    if (s.map_updated && o.slam.loop_closing && !slam->keyframes().empty() &&
+        slam->keyframes().newest_seq() == created.size()) {
+      created.push_back({now_s, s.pose.x_m, s.pose.y_m});
+    }
+    step_keyframe.push_back(created.empty() ? -1 : static_cast<long>(created.size()) - 1);
 
     ScanEstimate e;
     e.scan = i;
@@ -393,7 +447,51 @@ ReplayResult replay_offline(const CarmenLog& log, const ReplayOptions& o) {
     e.x_constrained = s.x_constrained;
     e.y_constrained = s.y_constrained;
     e.map_updated = s.map_updated;
+    e.corrected_pose = e.pose;
     r.estimates.push_back(e);
+  }
+  r.loops_closed = slam->loops_closed();
+  r.backcorrections = slam->backcorrections();
+  r.keyframes = slam->keyframes().size();
+  r.keyframes_thinned = slam->keyframes().thinned();
+  if (o.slam.loop_closing && !created.empty()) {
+    // The final chain's correction of every keyframe ever created (those thinned away:
+    // interpolated between the kept ones around them, as the SLAM moves their lines).
+    const icam::slam::KeyframeChain& chain = slam->keyframes();
+    std::vector<double> dx(created.size(), 0.0), dy(created.size(), 0.0);
+    for (uint16_t k = 0; k < chain.size(); ++k) {
+      const icam::slam::Keyframe& kf = chain[k];
+      if (kf.seq >= created.size()) continue;
+      dx[kf.seq] = kf.x_m - created[kf.seq].x_m;
+      dy[kf.seq] = kf.y_m - created[kf.seq].y_m;
+      if (k + 1 < chain.size()) {
+        const icam::slam::Keyframe& next = chain[k + 1];
+        if (next.seq >= created.size()) continue;
+        const double ndx = next.x_m - created[next.seq].x_m, ndy = next.y_m - created[next.seq].y_m;
+        for (uint32_t q = kf.seq + 1; q < next.seq; ++q) {
+          const double t = static_cast<double>(q - kf.seq) / static_cast<double>(next.seq - kf.seq);
+          dx[q] = dx[kf.seq] + t * (ndx - dx[kf.seq]);
+          dy[q] = dy[kf.seq] + t * (ndy - dy[kf.seq]);
+        }
+      }
+    }
+    // Each scan: the correction interpolated in time between the keyframe before it and the
+    // next one (after the newest: the newest's).
+    for (std::size_t n = 0; n < r.estimates.size(); ++n) {
+      const long a = step_keyframe[n];
+      if (a < 0) continue;
+      const std::size_t ia = static_cast<std::size_t>(a);
+      double cx = dx[ia], cy = dy[ia];
+      if (ia + 1 < created.size()) {
+        const double span = created[ia + 1].t_s - created[ia].t_s;
+        const double t = span > 0.0 ? std::clamp((clock_s(r.estimates[n].scan) - created[ia].t_s) / span, 0.0, 1.0) : 0.0;
+        cx += t * (dx[ia + 1] - dx[ia]);
+        cy += t * (dy[ia + 1] - dy[ia]);
+      }
+      r.estimates[n].corrected_pose.x_m += cx;
+      r.estimates[n].corrected_pose.y_m += cy;
+    }
+    r.corrected = true;
   }
   r.run_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   r.map.assign(slam->map().begin(), slam->map().end());

@@ -101,7 +101,11 @@ struct ScanEstimate {
   std::size_t scan = 0;   // index into the log's scans
   double t_s = 0.0;       // the scan's ipc_timestamp as logged
   uint32_t stamp_ms = 0;  // what the SLAM was given
-  Se2 pose;               // world frame (the first scan's frame on the building's axes)
+  Se2 pose;               // world frame (the first scan's frame on the building's axes), as estimated then
+  // The same after every loop closure's back-correction (target/slam loop_closure.h): the
+  // SLAM's final keyframe chain, interpolated in time between the keyframes around the scan
+  // (offline only; through the wire the board sends no keyframes: equal to pose).
+  Se2 corrected_pose;
   bool heading_valid = false;
   bool x_constrained = false;
   bool y_constrained = false;
@@ -130,6 +134,14 @@ struct ReplayResult {
   std::size_t scan_odometry_x = 0;  // scans whose displacement along x the scans measured
   std::size_t scan_odometry_y = 0;
   std::size_t scans_truncated = 0;  // more beams than the firmware's capacity (the rest dropped)
+  // Loop closing (target/slam loop_closure.h): loops closed by the wide search, jumps onto
+  // old lines spread back, map lines moved, times the keyframe chain was full and thinned.
+  bool corrected = false;           // estimates' corrected_pose is the back-corrected trajectory
+  std::size_t loops_closed = 0;
+  std::size_t backcorrections = 0;
+  std::size_t lines_backcorrected = 0;
+  std::size_t keyframes = 0;
+  std::size_t keyframes_thinned = 0;
   double run_time_s = 0.0;          // wall clock of the SLAM loop
   double step_us_max = 0.0;
 };

@@ -59,13 +59,23 @@ ReplayRun run_replay(const std::string& log_file, const std::optional<std::strin
   }
   run.through_wire = static_cast<bool>(replayer);
   run.result = replayer ? replayer(run.log, options, &run.wire) : replay_offline(run.log, options);
+  if (!run.result.corrected) {
+    for (ScanEstimate& e : run.result.estimates) e.corrected_pose = e.pose;
+  }
   if (relations_file) {
-    std::vector<TimedPose> poses;
-    poses.reserve(run.result.estimates.size());
-    for (const ScanEstimate& e : run.result.estimates) poses.push_back({e.t_s, e.pose});
-    // Scan order is time order in a usable clock; sort anyway (the score needs it).
-    std::sort(poses.begin(), poses.end(), [](const TimedPose& a, const TimedPose& b) { return a.t_s < b.t_s; });
-    run.score = score_relations(poses, relations);
+    // The benchmark's convention: a SLAM system's final (corrected) trajectory is scored;
+    // the poses as estimated at the time (what the board knew then) are scored too.
+    auto timed = [&](bool corrected) {
+      std::vector<TimedPose> poses;
+      poses.reserve(run.result.estimates.size());
+      for (const ScanEstimate& e : run.result.estimates) poses.push_back({e.t_s, corrected ? e.corrected_pose : e.pose});
+      // Scan order is time order in a usable clock; sort anyway (the score needs it).
+      std::sort(poses.begin(), poses.end(), [](const TimedPose& a, const TimedPose& b) { return a.t_s < b.t_s; });
+      return poses;
+    };
+    const std::vector<TimedPose> poses = timed(false);
+    run.score = score_relations(run.result.corrected ? timed(true) : poses, relations);
+    if (run.result.corrected) run.score_online = score_relations(poses, relations);
     if (run.through_wire && !run.result.estimates.empty()) {
       std::vector<double> times;
       for (std::size_t i = run.result.start_scan; i < run.log.scans.size(); ++i)
@@ -100,6 +110,21 @@ Json replay_report_json(const ReplayRun& run) {
   metrics["rot_error_std_deg"] = s ? opt(s->rot_error_std_deg) : Json(nullptr);
   metrics["relations"] = s ? Json(s->relations) : Json(nullptr);
   metrics["relations_scored"] = s ? Json(s->covered) : Json(nullptr);
+  metrics["scored_trajectory"] = run.result.corrected ? "corrected: the final keyframe chain after loop closing" : "online: each pose as estimated at its scan";
+  if (run.score_online) {
+    const Score& so = *run.score_online;
+    metrics["online"] = Json{{"what", "each pose as estimated at its scan (before later loop closures)"},
+                             {"trans_error_mean_m", opt(so.trans_error_mean_m)},
+                             {"trans_error_std_m", opt(so.trans_error_std_m)},
+                             {"trans_error_median_m", opt(so.trans_error_median_m)},
+                             {"trans_error_max_m", opt(so.trans_error_max_m)},
+                             {"rot_error_mean_deg", opt(so.rot_error_mean_deg)}};
+  }
+  metrics["loops_closed"] = r.loops_closed;
+  metrics["backcorrections"] = r.backcorrections;
+  metrics["lines_backcorrected"] = r.lines_backcorrected;
+  metrics["keyframes"] = r.keyframes;
+  metrics["keyframes_thinned"] = r.keyframes_thinned;
   if (run.score_interpolated) {
     const Score& si = *run.score_interpolated;
     metrics["interpolated"] = Json{{"what", "the board's poses interpolated at every logged scan's time"},
@@ -261,12 +286,12 @@ void write_replay_outputs(const std::filesystem::path& folder, const ReplayRun& 
   rig::report::write_map_svg(folder / "map.svg", in, svg);
 
   std::ostringstream csv;
-  csv << "scan,t_s,x_m,y_m,yaw_rad,heading_valid,x_constrained,y_constrained,map_updated\n";
+  csv << "scan,t_s,x_m,y_m,yaw_rad,heading_valid,x_constrained,y_constrained,map_updated,corrected_x_m,corrected_y_m\n";
   char line[256];
   for (const ScanEstimate& e : r.estimates) {
-    std::snprintf(line, sizeof line, "%zu,%.6f,%.4f,%.4f,%.5f,%d,%d,%d,%d\n", e.scan, e.t_s, e.pose.x_m,
+    std::snprintf(line, sizeof line, "%zu,%.6f,%.4f,%.4f,%.5f,%d,%d,%d,%d,%.4f,%.4f\n", e.scan, e.t_s, e.pose.x_m,
                   e.pose.y_m, e.pose.yaw_rad, e.heading_valid, e.x_constrained, e.y_constrained,
-                  e.map_updated);
+                  e.map_updated, e.corrected_pose.x_m, e.corrected_pose.y_m);
     csv << line;
   }
   rig::report::write_file_atomically(folder / "path.csv", csv.str());

@@ -32,6 +32,8 @@ struct ReplayRun {
   std::optional<Score> score;                     // with relations
   // --through-wire: the board's poses interpolated at every logged scan's time in the run.
   std::optional<Score> score_interpolated;
+  // With loop closing (offline): the poses as estimated at the time; `score` is the corrected trajectory's.
+  std::optional<Score> score_online;
   std::vector<LogError> relation_errors;
   std::optional<ReferenceComparison> reference;   // with corrected poses
   std::vector<Se2> reference_path;                // in the estimate's frame (for the figure)

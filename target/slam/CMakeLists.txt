@@ -8,6 +8,8 @@ icam_firmware_library(icam_target_slam
   orthogonal_fit.cpp
   motion_estimate.cpp
   line_map.cpp
+  keyframes.cpp
+  loop_closure.cpp
   ortho_slam.cpp
   scan_translation.cpp
   param_check.cpp)

@@ -94,6 +94,9 @@ void LineMap::absorb(MapLine& into, const MapLine& other, const SlamParams& para
                  (other.wall_ends & kToIsWallEnd) != 0, 1.0f, extend, params.end_merge_m,
                  kToIsWallEnd));
   into.wall_ends = ends;
+  // The merged line keeps the older keyframe (16-bit seqs compared modulo 2^16): it now
+  // agrees with the older part of the map, which a later back-correction must not move.
+  if (static_cast<int16_t>(static_cast<uint16_t>(other.keyframe - into.keyframe)) < 0) into.keyframe = other.keyframe;
   if (extend && other.from_m < into.from_m) into.from_m = other.from_m;
   if (extend && other.to_m > into.to_m) into.to_m = other.to_m;
   const uint32_t sum = static_cast<uint32_t>(into.points) + other.points;
@@ -161,6 +164,16 @@ Integration LineMap::integrate(const MapLine& line, const SlamParams& params, bo
   dirty_[lines_.size() - 1] = true;
   if (!journal_.added.push_back(added.id)) journal_.overflow = true;
   return Integration::kAdded;
+}
+
+void LineMap::shift(uint16_t i, float offset_m, float along_m) {
+  if (i >= lines_.size()) return;
+  MapLine& m = lines_[i];
+  m.offset_m += offset_m;
+  m.from_m += along_m;
+  m.to_m += along_m;
+  dirty_[i] = true;
+  note_updated(m.id);
 }
 
 uint16_t LineMap::optimise(const SlamParams& params) {

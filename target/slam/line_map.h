@@ -39,6 +39,10 @@ class LineMap {
   // but leaves the map line's extent as it is (a drifting prediction must not stretch
   // walls that were mapped well).
   Integration integrate(const MapLine& line, const SlamParams& params, bool extent_known = true);
+  // Moves line i (a loop closure's back-correction): its offset and its extent by these
+  // amounts; the line is marked changed (journal, and optimise() merges it with any line
+  // it now matches). Call between begin_update() and optimise().
+  void shift(uint16_t i, float offset_m, float along_m);
   // Merges map lines changed in this update with any line they now match; returns merges.
   uint16_t optimise(const SlamParams& params);
 

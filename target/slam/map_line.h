@@ -22,6 +22,9 @@ struct MapLine {
   float from_m = 0.0f;  // from_m <= to_m
   float to_m = 0.0f;
   uint16_t points = 0;  // scan points merged into it (saturates at 65535)
+  // The keyframe that created it (low 16 bits of its seq, keyframes.h): a loop closure's
+  // back-correction moves the line with that keyframe. A merge keeps the survivor's.
+  uint16_t keyframe = 0;
 
   float length_m() const { return to_m - from_m; }
 };

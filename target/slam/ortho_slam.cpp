@@ -38,7 +38,35 @@ void OrthoSlam::reset(Pose2 start) {
   unmeasured_y_s_ = 0.0f;
   measured_x_m_ = start.x_m;
   measured_y_m_ = start.y_m;
+  var_x_m2_ = 0.0f;
+  var_y_m2_ = 0.0f;
+  keyframes_.clear();
+  measured_seq_x_ = 0;
+  measured_seq_y_ = 0;
+  loop_x_.reset();
+  loop_y_.reset();
+  loops_closed_ = 0;
+  backcorrections_ = 0;
   map_.clear();
+}
+
+bool OrthoSlam::jump_onto_old_lines(Axis line_axis, float measured_m, float predicted_m, float along_m,
+                                    AxisCorrection& out) const {
+  const float jump_m = measured_m - predicted_m;
+  if (keyframes_.empty() || !(fabsf(jump_m) >= params_.backcorrect_min_jump_m)) return false;
+  // The map lines the measurement rests on: the chain is pinned at the newest of them.
+  const SupportAnchor a = newest_support_anchor(line_axis, measured_m, params_.mode_window_m, along_m,
+                                                params_.match_min_overlap_m, ortho_, map_, keyframes_);
+  if (!a.found || keyframes_.newest_seq() - a.seq < params_.loop_min_age_keyframes) return false;
+  out.world_x = line_axis == Axis::kY;
+  out.correction_m = jump_m;
+  // The axis was trustworthy up to its last measured keyframe before this dead-reckoned
+  // stretch: the drift the jump shows is this stretch's (what went before was consistent
+  // with the map), so the chain is pinned there when that is newer than the old lines.
+  const uint32_t trusted = out.world_x ? measured_seq_x_ : measured_seq_y_;
+  out.from_seq = trusted > a.seq ? trusted : a.seq;
+  out.from_var_m2 = keyframes_.variance_at(out.from_seq, out.world_x);
+  return true;
 }
 
 StepResult OrthoSlam::step(const Scan& scan, float yaw_rad, uint32_t now_ms, bool update_map) {
@@ -153,6 +181,23 @@ StepResult OrthoSlam::run_step(const Scan& scan, float yaw_rad, uint32_t now_ms,
                                                              unmeasured_y_s_, dt_s) - vy_mps_), vmax);
     }
   }
+  // Uncertainty gathered this step per axis (keyframes.h): little while measured against
+  // the map, much while dead-reckoned; a jump onto old lines is the prediction's error, so
+  // that step's link counts as a prediction.
+  const float gm2 = params_.keyframe_measured_growth_mps * params_.keyframe_measured_growth_mps;
+  const float gu2 = params_.unmeasured_growth_mps * params_.unmeasured_growth_mps;
+  const bool loops = params_.loop_closing && !first_step;
+  // A jump onto old lines (an axis measured again after drift, within the normal search).
+  AxisCorrection jump_x, jump_y;
+  const bool jumped_x = loops && ex.constrained &&
+                        jump_onto_old_lines(Axis::kY, ex.position_m, predicted.x_m, predicted.y_m, jump_x);
+  const bool jumped_y = loops && ey.constrained &&
+                        jump_onto_old_lines(Axis::kX, ey.position_m, predicted.y_m, predicted.x_m, jump_y);
+  var_x_m2_ += (ex.constrained && !jumped_x ? gm2 : gu2) * dt_s;
+  var_y_m2_ += (ey.constrained && !jumped_y ? gm2 : gu2) * dt_s;
+  jump_x.now_var_m2 = var_x_m2_;
+  jump_y.now_var_m2 = var_y_m2_;
+
   if (ex.constrained) measured_x_m_ = next.x_m;
   if (ey.constrained) measured_y_m_ = next.y_m;
   unmeasured_x_s_ = ex.constrained ? 0.0f : unmeasured_x_s_ + dt_s;
@@ -171,9 +216,73 @@ StepResult OrthoSlam::run_step(const Scan& scan, float yaw_rad, uint32_t now_ms,
   r.end_candidates_x = ex.end_candidates;
   r.end_candidates_y = ey.end_candidates;
 
-  // 7. Map update: the scan's lines placed by the estimated pose.
+  // 7. Map update: the scan's lines placed by the estimated pose, after the loop closing.
+  const bool correcting = jumped_x || jumped_y;
+  if (update_map || correcting) map_.begin_update();
+  if (jumped_x) {
+    r.lines_backcorrected = static_cast<uint16_t>(r.lines_backcorrected + back_correct(jump_x, keyframes_, map_));
+    r.backcorrected_x = true;
+    r.correction_x_m = jump_x.correction_m;
+    ++backcorrections_;
+  }
+  if (jumped_y) {
+    r.lines_backcorrected = static_cast<uint16_t>(r.lines_backcorrected + back_correct(jump_y, keyframes_, map_));
+    r.backcorrected_y = true;
+    r.correction_y_m = jump_y.correction_m;
+    ++backcorrections_;
+  }
+  if (update_map && loops && !keyframes_.empty()) {
+    // The wide search over the old part of the map, per axis (not on an axis that has just
+    // jumped onto old lines: that loop is closed).
+    for (uint8_t a = 0; a < 2; ++a) {
+      const bool world_x = a == 0;
+      if (world_x ? jumped_x : jumped_y) continue;
+      LoopQuery q;
+      q.line_axis = world_x ? Axis::kY : Axis::kX;
+      q.across_m = world_x ? pose_.x_m : pose_.y_m;
+      q.along_m = world_x ? pose_.y_m : pose_.x_m;
+      const LoopMatch m = search_loop(q, ortho_, map_, keyframes_, params_, candidates_);
+      r.scratch_full = r.scratch_full || m.candidates_full;
+      (world_x ? r.loop_match_x : r.loop_match_y) = m;
+      if (!(world_x ? loop_x_ : loop_y_).confirm(m, params_)) continue;
+      AxisCorrection c;
+      c.world_x = world_x;
+      c.correction_m = m.correction_m;
+      c.from_seq = m.anchor_seq;
+      c.from_var_m2 = keyframes_.variance_at(m.anchor_seq, world_x);
+      c.now_var_m2 = world_x ? var_x_m2_ : var_y_m2_;
+      r.lines_backcorrected = static_cast<uint16_t>(r.lines_backcorrected + back_correct(c, keyframes_, map_));
+      // The current pose is pinned to the old lines: it moves by all of it.
+      if (world_x) {
+        pose_.x_m += c.correction_m;
+        measured_x_m_ = pose_.x_m;
+        unmeasured_x_s_ = 0.0f;
+        r.loop_x = true;
+        r.correction_x_m = c.correction_m;
+      } else {
+        pose_.y_m += c.correction_m;
+        measured_y_m_ = pose_.y_m;
+        unmeasured_y_s_ = 0.0f;
+        r.loop_y = true;
+        r.correction_y_m = c.correction_m;
+      }
+      ++loops_closed_;
+    }
+    r.pose = pose_;
+  }
+  if (!update_map && correcting) {
+    (void)map_.optimise(params_);
+    r.map_corrected = true;
+  }
   if (update_map) {
-    map_.begin_update();
+    // The keyframe of this update: the lines it adds are anchored to it.
+    uint16_t anchor = 0;
+    if (params_.loop_closing) {
+      const uint32_t seq = keyframes_.push(pose_.x_m, pose_.y_m, var_x_m2_, var_y_m2_);
+      anchor = static_cast<uint16_t>(seq);
+      if (unmeasured_x_s_ == 0.0f) measured_seq_x_ = seq;
+      if (unmeasured_y_s_ == 0.0f) measured_seq_y_ = seq;
+    }
     for (const OrthoLine& o : ortho_) {
       MapLine m;
       m.axis = o.axis;
@@ -183,6 +292,7 @@ StepResult OrthoSlam::run_step(const Scan& scan, float yaw_rad, uint32_t now_ms,
       m.from_m = o.from_m + along;
       m.to_m = o.to_m + along;
       m.points = o.points;
+      m.keyframe = anchor;
       // Along an X line runs x: its extent is known only when x was measured (or at the
       // start, where the pose is given). Its wall ends are kept only then: an end placed by
       // a prediction would later pull the pose to the prediction's error.

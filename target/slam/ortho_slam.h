@@ -13,7 +13,9 @@
 #include <stdint.h>
 
 #include "target/slam/clustering.h"
+#include "target/slam/keyframes.h"
 #include "target/slam/line_map.h"
+#include "target/slam/loop_closure.h"
 #include "target/slam/motion_estimate.h"
 #include "target/slam/orthogonal_fit.h"
 #include "target/slam/pose2.h"
@@ -77,6 +79,23 @@ struct StepResult {
   // the internal prediction used, prior_rejected).
   bool prior_used = false;
   bool prior_rejected = false;
+  // Loop closing (loop_closure.h): a loop detected by the wide search and confirmed this
+  // step (loop_x: x corrected, by correction_x_m), or a jump of the motion estimate onto old
+  // lines spread back (backcorrected_x). Either moves the pose (already in `pose`), the
+  // keyframes after the loop's anchor and the map lines anchored there (lines_backcorrected);
+  // map_corrected: the map changed on a step without a map update.
+  bool loop_x = false;
+  bool loop_y = false;
+  bool backcorrected_x = false;
+  bool backcorrected_y = false;
+  float correction_x_m = 0.0f;
+  float correction_y_m = 0.0f;
+  uint16_t lines_backcorrected = 0;
+  bool map_corrected = false;
+  // The wide search's outcome per axis at this map update (found: it passed every test
+  // but persistence; diagnostics for the rig).
+  LoopMatch loop_match_x;
+  LoopMatch loop_match_y;
 };
 
 class OrthoSlam {
@@ -100,6 +119,11 @@ class OrthoSlam {
   float velocity_x_mps() const { return vx_mps_; }
   float velocity_y_mps() const { return vy_mps_; }
   const LineMap& map() const { return map_; }
+  // The keyframes (one per map update), corrected by every loop closure since.
+  const KeyframeChain& keyframes() const { return keyframes_; }
+  // Loops closed by the wide search, and jumps spread back, since reset().
+  uint32_t loops_closed() const { return loops_closed_; }
+  uint32_t backcorrections() const { return backcorrections_; }
   const SlamParams& params() const { return params_; }
   // The axis-parallel lines of the last scan (vehicle-centred, world orientation).
   const OrthoLines& scan_lines() const { return ortho_; }
@@ -108,6 +132,11 @@ class OrthoSlam {
   // Both step()s: prior null is the internal prediction.
   StepResult run_step(const Scan& scan, float yaw_rad, uint32_t now_ms, bool update_map,
                       const MotionPrior* prior);
+  // A measurement that jumps from its prediction by backcorrect_min_jump_m or more onto map
+  // lines at least loop_min_age_keyframes old: the correction to spread back (now_var_m2
+  // left to the caller).
+  bool jump_onto_old_lines(Axis line_axis, float measured_m, float predicted_m, float along_m,
+                           AxisCorrection& out) const;
 
   SlamParams params_;
   Pose2 pose_;
@@ -122,6 +151,18 @@ class OrthoSlam {
   // stretch without measurement learns its velocity from the whole stretch, not one step.
   float measured_x_m_ = 0.0f;
   float measured_y_m_ = 0.0f;
+
+  // Cumulative variance of each axis along the trajectory [m^2] (keyframes.h).
+  float var_x_m2_ = 0.0f;
+  float var_y_m2_ = 0.0f;
+  KeyframeChain keyframes_;
+  // The newest keyframe at which each axis was measured (not dead-reckoned).
+  uint32_t measured_seq_x_ = 0;
+  uint32_t measured_seq_y_ = 0;
+  LoopTracker loop_x_;
+  LoopTracker loop_y_;
+  uint32_t loops_closed_ = 0;
+  uint32_t backcorrections_ = 0;
 
   ScanPoints points_;  // over the caller's buffer
   Clusters clusters_;

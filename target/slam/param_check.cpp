@@ -58,6 +58,16 @@ ParamIssue check(const SlamParams& p) {
   ICAM_RETURN_IF_BAD(check_range(p.max_step_dt_s, 0.2f, 10.0f, "slam.max_step_dt_s"));
   ICAM_RETURN_IF_BAD(check_range(p.map_merge_offset_m, 0.02f, 0.3f, "slam.map_merge_offset_m"));
   ICAM_RETURN_IF_BAD(check_range(p.map_merge_gap_m, 0.0f, 0.5f, "slam.map_merge_gap_m"));
+  ICAM_RETURN_IF_BAD(check_range(p.keyframe_measured_growth_mps, 0.0f, 0.5f, "slam.keyframe_measured_growth_mps"));
+  ICAM_RETURN_IF_BAD(check_range(as_float(p.loop_min_age_keyframes), 2.0f, 1000.0f, "slam.loop_min_age_keyframes"));
+  ICAM_RETURN_IF_BAD(check_range(p.loop_search_m, 0.5f, 20.0f, "slam.loop_search_m"));
+  ICAM_RETURN_IF_BAD(check_range(p.loop_min_support_m, 0.3f, 20.0f, "slam.loop_min_support_m"));
+  ICAM_RETURN_IF_BAD(check_range(as_float(p.loop_min_lines), 1.0f, 20.0f, "slam.loop_min_lines"));
+  ICAM_RETURN_IF_BAD(check_range(p.loop_max_rival_ratio, 0.0f, 1.0f, "slam.loop_max_rival_ratio"));
+  ICAM_RETURN_IF_BAD(check_range(p.loop_min_correction_m, 0.02f, 2.0f, "slam.loop_min_correction_m"));
+  ICAM_RETURN_IF_BAD(check_range(as_float(p.loop_persist_updates), 1.0f, 20.0f, "slam.loop_persist_updates"));
+  ICAM_RETURN_IF_BAD(check_range(p.loop_persist_tolerance_m, 0.01f, 1.0f, "slam.loop_persist_tolerance_m"));
+  ICAM_RETURN_IF_BAD(check_range(p.backcorrect_min_jump_m, 0.02f, 2.0f, "slam.backcorrect_min_jump_m"));
   // The search must at least cover the margin of a single step.
   if (p.max_search_m < p.match_margin_m) return {ParamError::kInconsistent, "slam.max_search_m"};
   return {};

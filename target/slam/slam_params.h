@@ -21,6 +21,10 @@ constexpr uint16_t kMaxMapLines = 512;
 constexpr uint16_t kMaxCandidates = 256;
 // Ids per list of the change journal of one map update.
 constexpr uint16_t kMaxJournalIds = 160;
+// Keyframes of the loop closing's pose chain (keyframes.h; 20 B each): one per map update
+// (1 Hz on the board); when full, every other one is dropped, so the chain covers the whole
+// flight at a coarser spacing (128: 2 min at 1 s, a 480 s mission at 4 s).
+constexpr uint16_t kMaxKeyframes = 128;
 // Entries of the orthogonal fit's tolerance table (fig. 7 of the paper).
 constexpr uint8_t kToleranceSteps = 6;
 
@@ -177,6 +181,45 @@ struct SlamParams {
   // (with a 4 m scanner this cut the worst map error from 0.54 to 0.16 m), but a corridor
   // flown without any along-measurement stops growing until something measures it again.
   bool extend_when_unmeasured = false;
+
+  // --- 8. loop closing and back-correction (loop_closure.h, keyframes.h) ---
+  // Off: no keyframes, no loop search, no back-correction (the paper's SLAM). Off on the
+  // board for now: measured only on the synthetic loops and ACES (rig/replay turns it on
+  // for the real logs, real_log_options), not yet re-flown on the missions.
+  bool loop_closing = false;
+  // Uncertainty gathered per second by an axis measured against the map [m/s], 0 .. 0.5
+  // (an unmeasured axis gathers unmeasured_growth_mps): the back-correction gives each
+  // stretch its share of the correction by the variance gathered, (growth)^2 x dt, so at
+  // 0.005 against 0.05 a dead-reckoned second takes 100 times a measured one's share.
+  float keyframe_measured_growth_mps = 0.005f;
+  // A map line is old (the loop search matches only old ones) when its keyframe is at least
+  // this many keyframes before the newest [keyframes], 2 .. 1000: the recent lines are
+  // mapped at the drifted pose and agree with it whatever the drift.
+  uint16_t loop_min_age_keyframes = 30;
+  // Half width of the loop search around the current estimate [m], 0.5 .. 20 (beyond
+  // max_search_m: a loop that comes back further off than that never closes otherwise).
+  float loop_search_m = 5.0f;
+  // A loop needs at least this length of scan lines agreeing on it [m], 0.3 .. 20 ...
+  float loop_min_support_m = 2.0f;
+  // ... from at least this many scan lines, 1 .. 20 ...
+  uint16_t loop_min_lines = 2;
+  // ... on both sides of the vehicle across the axis (walls left and right), when true ...
+  bool loop_both_sides = true;
+  // ... no rival position with more than this share of the winner's weight, 0 .. 1 (a
+  // corridor of identical doors fits several positions) ...
+  float loop_max_rival_ratio = 0.5f;
+  // ... and a correction of at least this [m], 0.02 .. 2 (smaller ones are the motion
+  // estimate's business).
+  float loop_min_correction_m = 0.15f;
+  // The same correction, within loop_persist_tolerance_m [m] (0.01 .. 1), at this many map
+  // updates in a row, 1 .. 20, before it is applied.
+  uint8_t loop_persist_updates = 3;
+  float loop_persist_tolerance_m = 0.15f;
+  // A measurement of the motion estimate that jumps by at least this from its prediction
+  // [m], 0.02 .. 2, onto map lines older than loop_min_age_keyframes is a loop closed
+  // within the normal search (an axis measured again after dead reckoning): it is spread
+  // back over the keyframes like a detected loop.
+  float backcorrect_min_jump_m = 0.10f;
 };
 
 // Angle tolerance of the orthogonal fit for a line of `points` points; 0 below the table's

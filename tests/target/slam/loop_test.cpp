@@ -99,10 +99,18 @@ LoopRun fly_loop(const World& world, const ScanSpec& spec, uint32_t seed, double
     const double err = std::hypot(r.pose.x_m - x, r.pose.y_m - y);
     run.max_error_m = std::max(run.max_error_m, err);
     if (!r.x_constrained || !r.y_constrained) ++run.unconstrained_steps;
+    if (std::getenv("ICAM_SLAM_TRACE") != nullptr) {
+      std::printf("T %d %.3f %.3f %.3f %.3f %d %d\n", k, x, y, r.pose.x_m - x, r.pose.y_m - y, r.x_constrained, r.y_constrained);
+    }
     if (verbose && (k % 50 == 0 || err > 0.1)) {
       std::printf("k %4d true (%6.2f %6.2f) est (%6.2f %6.2f) err %.3f cx %d cy %d ex %d ey %d lines %u/%u map %u\n",
                   k, x, y, r.pose.x_m, r.pose.y_m, err, r.x_constrained, r.y_constrained, r.end_candidates_x, r.end_candidates_y,
                   r.lines_orthogonal, r.lines_extracted, r.map_lines);
+    }
+    if (verbose && (r.loop_x || r.loop_y || r.backcorrected_x || r.backcorrected_y)) {
+      std::printf("k %4d true (%6.2f %6.2f) loop x %d y %d jump x %d y %d correction (%.3f %.3f) lines moved %u\n", k, x, y,
+                  r.loop_x, r.loop_y, r.backcorrected_x, r.backcorrected_y, r.correction_x_m, r.correction_y_m,
+                  r.lines_backcorrected);
     }
     run.map_full = run.map_full || r.map_full;
     if (last) {

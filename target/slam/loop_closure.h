@@ -1,0 +1,83 @@
+// Loop closing with back-correction of the map (per axis: headings are absolute mod 90 deg,
+// so the two position axes are independent 1-D problems).
+//
+// Detection (search_loop): at a map update, the scan's lines are matched against the *old*
+// map lines only (anchored at least loop_min_age_keyframes keyframes ago) over a wide window
+// (loop_search_m, beyond the motion estimate's max_search_m), along-axis overlap relaxed by
+// the same amount (the other axis may be as far off). The accumulation point of the
+// candidates (as motion_estimate.h) is a loop only with strong, unambiguous support: at
+// least loop_min_support_m of scan lines, loop_min_lines of them, lines on both sides of the
+// vehicle (optional), no rival position with more than loop_max_rival_ratio of the winner's
+// weight, a correction of at least loop_min_correction_m, and (LoopTracker) the same
+// correction within loop_persist_tolerance_m at loop_persist_updates map updates in a row.
+// A wrong closure is far worse than none: every test rejects, none accepts alone.
+//
+// Back-correction (back_correct): the correction pins the current pose to the old lines and
+// is spread over the keyframes after the newest keyframe those old lines were anchored to
+// (the chain's other pinned end), each by its share of the variance gathered since
+// (keyframes.h); every map line anchored in that stretch moves with its keyframe: its offset
+// for lines across the axis, its extent for lines along it. Moved lines are marked changed,
+// so the map's optimisation merges the ones that now coincide and telemetry sends them.
+#pragma once
+#include <stdint.h>
+
+#include "target/slam/keyframes.h"
+#include "target/slam/line_map.h"
+#include "target/slam/motion_estimate.h"
+#include "target/slam/orthogonal_fit.h"
+#include "target/slam/slam_params.h"
+
+namespace icam::slam {
+
+struct LoopQuery {
+  Axis line_axis = Axis::kX;  // lines parallel to this axis measure the other one
+  float across_m = 0.0f;      // the current estimate of the measured axis
+  float along_m = 0.0f;       // ... and of the other one (places the lines' extents)
+};
+
+struct LoopMatch {
+  bool found = false;          // support, lines, sides, rival and size tests all passed
+  float correction_m = 0.0f;   // winner - across_m
+  float support_m = 0.0f;      // scan line length agreeing with the winner
+  uint16_t lines = 0;          // scan lines agreeing with it
+  bool both_sides = false;     // some on either side of the vehicle
+  float rival_ratio = 0.0f;    // best rival window's weight / the winner's
+  uint16_t candidates = 0;
+  uint32_t anchor_seq = 0;     // newest keyframe of the old map lines supporting the winner
+  bool candidates_full = false;
+};
+
+// The wide search over the old part of the map. scratch: reused candidates.
+LoopMatch search_loop(const LoopQuery& q, const OrthoLines& lines, const LineMap& map,
+                      const KeyframeChain& keyframes, const SlamParams& params, Candidates& scratch);
+
+// The newest keyframe among the map lines that put a scan line of line_axis within
+// half_width_m of position_m (the lines a motion estimate's winner rests on); min_overlap_m
+// as the motion estimate's. found false: none.
+struct SupportAnchor {
+  bool found = false;
+  uint32_t seq = 0;
+};
+SupportAnchor newest_support_anchor(Axis line_axis, float position_m, float half_width_m, float along_m,
+                                    float min_overlap_m, const OrthoLines& lines, const LineMap& map,
+                                    const KeyframeChain& keyframes);
+
+// Persistence of a loop over map updates (one per axis).
+class LoopTracker {
+ public:
+  void reset() { streak_ = 0; }
+  // One map update's match; true when the correction has now been seen
+  // loop_persist_updates times in a row (the tracker then starts over).
+  bool confirm(const LoopMatch& m, const SlamParams& params);
+  uint8_t streak() const { return streak_; }
+
+ private:
+  uint8_t streak_ = 0;
+  float last_correction_m_ = 0.0f;
+};
+
+// Moves the keyframes and the map lines anchored after c.from_seq by their share of c
+// (keyframes.h); returns the map lines moved.
+uint16_t back_correct(const AxisCorrection& c, KeyframeChain& keyframes, LineMap& map);
+
+}  // namespace icam::slam
