@@ -286,16 +286,12 @@ ReplayOptions real_log_options() {
   // odometry: the axis a corridor does not measure moves with the scans instead of stopping
   // (ACES without odometry 0.695 -> 0.463 m, median 0.237 -> 0.056 m).
   o.scan_odometry = true;
-  // Loop closing with back-correction (target/slam loop_closure.h; off on the board). ACES
-  // without odometry (measured 2026-12-13, corrected trajectory): off 0.502 m; firmware
-  // loop defaults 0.595; a single side allowed (a corridor's end walls are rarely in view
-  // both ways with a 180 deg scanner) and an 8 m search, without the jump back-correction
-  // (on ACES scan odometry keeps most axes "measured", so jumps are noise), 0.436. The
-  // landscape is chaotic (12 m search: 0.617; 60 keyframes of age: 0.506).
-  o.slam.loop_closing = true;
-  o.slam.loop_both_sides = false;
-  o.slam.loop_search_m = 8.0f;
-  o.slam.backcorrect_min_jump_m = 2.0f;
+  // Loop closing with back-correction (target/slam loop_closure.h) stays off here too
+  // (`--param slam.loop_closing=1`), measured on ACES 2026-12-13 (corrected trajectory,
+  // without / with odometry): off 0.502 / 0.108 m; on with an 8 m search 0.554 / 0.110 m
+  // (one closure each, the one without odometry 6.6 m in x, towards the odometry run's
+  // path); one side allowed 0.436 / 0.214 m: with the odometry two closures of 7.3 and
+  // 7.7 m from two lines on one side each are wrong (README, "Loop closing").
   return o;
 }
 
@@ -426,9 +422,9 @@ ReplayResult replay_offline(const CarmenLog& log, const ReplayOptions& o) {
     if (std::getenv("ICAM_REPLAY_LOOP_TRACE") != nullptr && s.map_updated) {
       for (const icam::slam::LoopMatch* lm : {&s.loop_match_x, &s.loop_match_y}) {
         if (lm->candidates == 0) continue;
-        std::fprintf(stderr, "scan %zu %c found %d corr %.3f support %.2f lines %u both %d rival %.2f cands %u full %d%s\n", i,
+        std::fprintf(stderr, "scan %zu %c found %d corr %.3f support %.2f lines %u both %d rival %.2f cands %u full %d anchor %u newest %u%s\n", i,
                      lm == &s.loop_match_x ? 'x' : 'y', lm->found, lm->correction_m, lm->support_m, lm->lines,
-                     lm->both_sides, lm->rival_ratio, lm->candidates, lm->candidates_full,
+                     lm->both_sides, lm->rival_ratio, lm->candidates, lm->candidates_full, lm->anchor_seq, slam->keyframes().newest_seq(),
                      (lm == &s.loop_match_x ? s.loop_x : s.loop_y) ? " CLOSED" : "");
       }
     }
@@ -463,6 +459,8 @@ ReplayResult replay_offline(const CarmenLog& log, const ReplayOptions& o) {
       const icam::slam::Keyframe& kf = chain[k];
       if (kf.seq >= created.size()) continue;
       dx[kf.seq] = kf.x_m - created[kf.seq].x_m;
+      if (std::getenv("ICAM_REPLAY_LOOP_TRACE") != nullptr)
+        std::fprintf(stderr, "keyframe %u x %.3f (created %.3f) var_x %.4g\n", kf.seq, kf.x_m, created[kf.seq].x_m, kf.var_x_m2);
       dy[kf.seq] = kf.y_m - created[kf.seq].y_m;
       if (k + 1 < chain.size()) {
         const icam::slam::Keyframe& next = chain[k + 1];

@@ -14,27 +14,41 @@ float AxisCorrection::at(float var_m2) const {
 void KeyframeChain::clear() {
   frames_.clear();
   next_seq_ = 0;
+  stride_ = 1;
   thinned_ = 0;
 }
 
 void KeyframeChain::thin() {
-  // Keep the first, every other one after it, and the newest.
+  // Keep the keyframes on the doubled stride (the first among them) and the newest.
+  stride_ *= 2;
   const uint16_t n = size();
-  uint16_t out = 1;
-  for (uint16_t i = 2; i + 1 < n; i = static_cast<uint16_t>(i + 2)) frames_[out++] = frames_[i];
+  uint16_t out = 0;
+  for (uint16_t i = 0; i + 1 < n; ++i) {
+    if (frames_[i].seq % stride_ == 0) frames_[out++] = frames_[i];
+  }
   frames_[out++] = frames_[n - 1];
   frames_.truncate(out);
   ++thinned_;
 }
 
 uint32_t KeyframeChain::push(float x_m, float y_m, float var_x_m2, float var_y_m2) {
-  if (frames_.full()) thin();
   Keyframe k;
   k.seq = next_seq_++;
   k.x_m = x_m;
   k.y_m = y_m;
   k.var_x_m2 = var_x_m2;
   k.var_y_m2 = var_y_m2;
+  // The newest keyframe is always held; one off the stride is held only until the next
+  // (so the spacing stays even: every stride_ map updates, plus the newest).
+  if (!frames_.empty() && frames_.back().seq % stride_ != 0) {
+    frames_.back() = k;
+    return k.seq;
+  }
+  if (frames_.full()) thin();
+  if (!frames_.empty() && frames_.back().seq % stride_ != 0) {
+    frames_.back() = k;  // thinning left the old newest off the new stride
+    return k.seq;
+  }
   (void)frames_.push_back(k);  // not full: thinned above
   return k.seq;
 }

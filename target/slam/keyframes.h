@@ -10,10 +10,11 @@
 // whole (measured stretches get little, dead-reckoned stretches most).
 //
 // Fixed capacity (kMaxKeyframes). When the chain is full, every other keyframe is dropped
-// (the first and the newest kept): the chain always covers the whole flight, at half the
-// resolution each time it fills (a keyframe a second, then every 2 s, 4 s, ...). Nothing is
-// lost of the uncertainty (it is cumulative); a map line anchored to a dropped keyframe is
-// corrected by interpolation between the kept keyframes around it.
+// and from then on only every second map update is held (the stride doubles; the newest
+// is always held too): the chain always covers the whole flight at an even spacing, half
+// the resolution each time it fills (a keyframe a second, then every 2 s, 4 s, ...).
+// Nothing is lost of the uncertainty (it is cumulative); a map line anchored to a dropped
+// keyframe is corrected by interpolation between the kept keyframes around it.
 #pragma once
 #include <stdint.h>
 
@@ -72,6 +73,7 @@ class KeyframeChain {
   void thin();
   icam::FixedVector<Keyframe, kMaxKeyframes> frames_;
   uint32_t next_seq_ = 0;
+  uint32_t stride_ = 1;  // map updates between held keyframes (doubles at each thinning)
   uint32_t thinned_ = 0;
 };
 

@@ -184,8 +184,6 @@ StepResult OrthoSlam::run_step(const Scan& scan, float yaw_rad, uint32_t now_ms,
   // Uncertainty gathered this step per axis (keyframes.h): little while measured against
   // the map, much while dead-reckoned; a jump onto old lines is the prediction's error, so
   // that step's link counts as a prediction.
-  const float gm2 = params_.keyframe_measured_growth_mps * params_.keyframe_measured_growth_mps;
-  const float gu2 = params_.unmeasured_growth_mps * params_.unmeasured_growth_mps;
   const bool loops = params_.loop_closing && !first_step;
   // A jump onto old lines (an axis measured again after drift, within the normal search).
   AxisCorrection jump_x, jump_y;
@@ -193,8 +191,19 @@ StepResult OrthoSlam::run_step(const Scan& scan, float yaw_rad, uint32_t now_ms,
                         jump_onto_old_lines(Axis::kY, ex.position_m, predicted.x_m, predicted.y_m, jump_x);
   const bool jumped_y = loops && ey.constrained &&
                         jump_onto_old_lines(Axis::kX, ey.position_m, predicted.y_m, predicted.x_m, jump_y);
-  var_x_m2_ += (ex.constrained && !jumped_x ? gm2 : gu2) * dt_s;
-  var_y_m2_ += (ey.constrained && !jumped_y ? gm2 : gu2) * dt_s;
+  // The rate at which each axis's error grew this step [m/s] (a random walk: variance
+  // rate^2 x dt): measured against the map, little; moved by a motion prior, the prior's
+  // error share of its move; otherwise the prediction's: a constant-velocity one drifts by
+  // about unmeasured_growth_mps, a zero-motion one by up to the vehicle's speed.
+  auto growth_mps = [&](bool measured, bool with_prior, float prior_move_m) {
+    if (measured) return params_.keyframe_measured_growth_mps;
+    if (with_prior && dt_s > 0.0f) return params_.motion_prior_error_per_m * fabsf(prior_move_m) / dt_s;
+    return params_.prediction == Prediction::kZeroMotion ? params_.max_speed_mps : params_.unmeasured_growth_mps;
+  };
+  const float rate_x = growth_mps(ex.constrained && !jumped_x, prior_x, prior_x ? prior->dx_m : 0.0f);
+  const float rate_y = growth_mps(ey.constrained && !jumped_y, prior_y, prior_y ? prior->dy_m : 0.0f);
+  var_x_m2_ += rate_x * rate_x * dt_s;
+  var_y_m2_ += rate_y * rate_y * dt_s;
   jump_x.now_var_m2 = var_x_m2_;
   jump_y.now_var_m2 = var_y_m2_;
 

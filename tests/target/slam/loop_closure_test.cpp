@@ -45,9 +45,12 @@ TEST(SlamKeyframes, AFullChainDropsEveryOtherKeyframeAndStillCoversTheFlight) {
   EXPECT_EQ(chain[0].seq, 0u);          // the start is kept
   EXPECT_EQ(chain.newest_seq(), n - 1);  // and the newest
   for (uint16_t i = 1; i < chain.size(); ++i) EXPECT_GT(chain[i].seq, chain[i - 1].seq);
+  // Evenly spaced (the newest apart): every 2^thinned map updates, from the start on.
+  const uint32_t stride = 1u << chain.thinned();
+  for (uint16_t i = 0; i + 1 < chain.size(); ++i) EXPECT_EQ(chain[i].seq, i * stride) << i;
   // A dropped keyframe's variance is interpolated between the kept ones around it (the
   // variance here is linear in seq, so exactly).
-  for (uint32_t seq : {1u, 7u, 200u, n - 2}) {
+  for (uint32_t seq : {1u, 7u, n / 2, n - 2}) {
     EXPECT_NEAR(chain.variance_at(seq, true), 0.01f * static_cast<float>(seq), 1e-3f) << seq;
   }
   // A map line's 16-bit anchor unwraps to its full seq.
