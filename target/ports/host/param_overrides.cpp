@@ -12,7 +12,8 @@ constexpr float kRadPerDeg = 3.14159265358979f / 180.0f;
 constexpr size_t kMaxNameChars = 48;
 constexpr float kMaxCount = 65535.0f;
 
-enum class Kind : uint8_t { kMetres, kDegrees, kCount, kPrediction, kInitialYaw, kLaserStartStep, kLaserEndStep, kLaserCluster };
+enum class Kind : uint8_t { kMetres, kDegrees, kCount, kPrediction, kInitialYaw, kLaserStartStep, kLaserEndStep, kLaserCluster,
+                            kLoopClosing, kLoopBothSides, kLoopPersistUpdates };
 
 struct Entry {
   const char* name;
@@ -56,6 +57,19 @@ const Entry kEntries[] = {
     slam_deg("slam.min_incidence_deg", &S::min_incidence_rad),
     slam_f("slam.end_weight_m", &S::end_weight_m),
     slam_f("slam.motion_prior_error_per_m", &S::motion_prior_error_per_m),
+    slam_f("slam.keyframe_measured_growth_mps", &S::keyframe_measured_growth_mps),
+    slam_n("slam.loop_min_age_keyframes", &S::loop_min_age_keyframes),
+    slam_f("slam.loop_search_m", &S::loop_search_m),
+    slam_f("slam.loop_min_support_m", &S::loop_min_support_m),
+    slam_n("slam.loop_min_lines", &S::loop_min_lines),
+    slam_f("slam.loop_max_rival_ratio", &S::loop_max_rival_ratio),
+    slam_f("slam.loop_min_correction_m", &S::loop_min_correction_m),
+    slam_f("slam.loop_persist_tolerance_m", &S::loop_persist_tolerance_m),
+    slam_f("slam.backcorrect_min_jump_m", &S::backcorrect_min_jump_m),
+    // 0 or 1; a count 1..255.
+    {"slam.loop_closing", Kind::kLoopClosing, nullptr, nullptr, nullptr},
+    {"slam.loop_both_sides", Kind::kLoopBothSides, nullptr, nullptr, nullptr},
+    {"slam.loop_persist_updates", Kind::kLoopPersistUpdates, nullptr, nullptr, nullptr},
     {"prediction", Kind::kPrediction, nullptr, nullptr, nullptr},
     head_f("heading.fit_radius_m", &H::fit_radius_m),
     head_f("heading.surface_gap_m", &H::surface_gap_m),
@@ -76,6 +90,7 @@ const Entry kEntries[] = {
 
 constexpr float kMaxStep = 9999.0f;   // four decimal digits on the wire
 constexpr float kMaxCluster = 99.0f;  // two
+constexpr float kMaxPersistUpdates = 255.0f;  // a uint8_t
 
 }  // namespace
 
@@ -109,6 +124,15 @@ ParamError apply_param(const char* text, apps::SlamBoardParams* p) {
       if (v != 0.0f && v != 1.0f) return ParamError::kOutOfRange;
       p->slam.prediction = v == 0.0f ? slam::Prediction::kZeroMotion : slam::Prediction::kConstantVelocity;
       break;
+    case Kind::kLoopClosing:
+    case Kind::kLoopBothSides:
+      if (v != 0.0f && v != 1.0f) return ParamError::kOutOfRange;
+      (e->kind == Kind::kLoopClosing ? p->slam.loop_closing : p->slam.loop_both_sides) = v != 0.0f;
+      break;
+    case Kind::kLoopPersistUpdates:
+      if (!(v >= 1.0f && v <= kMaxPersistUpdates) || v != floorf(v)) return ParamError::kOutOfRange;
+      p->slam.loop_persist_updates = static_cast<uint8_t>(v);
+      break;
     case Kind::kInitialYaw:
       p->initial_yaw_rad = v * kRadPerDeg;
       break;
@@ -131,7 +155,7 @@ const char* describe(ParamError e) {
     case ParamError::kNoEquals: return "expected NAME=VALUE";
     case ParamError::kUnknownName: return "unknown parameter name";
     case ParamError::kBadNumber: return "VALUE is not a finite number";
-    case ParamError::kOutOfRange: return "VALUE out of range (counts 0..65535, prediction 0 or 1, laser steps 0..9999, cluster 1..99)";
+    case ParamError::kOutOfRange: return "VALUE out of range (counts 0..65535, prediction and flags 0 or 1, loop_persist_updates 1..255, laser steps 0..9999, cluster 1..99)";
   }
   return "?";
 }

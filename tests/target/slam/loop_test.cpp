@@ -47,6 +47,8 @@ struct LoopRun {
   double max_error_m = 0.0;
   int unconstrained_steps = 0;
   bool map_full = false;
+  uint32_t backcorrections = 0;  // loop closing (target/slam loop_closure.h)
+  uint32_t loops_closed = 0;
 };
 
 // speed_swing: the speed varies by this fraction around 0.3 m/s (the controllers are not
@@ -54,14 +56,15 @@ struct LoopRun {
 // face_travel: the vehicle turns to face its direction of travel, a quarter turn at each
 // corner at 30 deg/s (else it keeps facing +x, with a wandering yaw).
 LoopRun fly_loop(const World& world, const ScanSpec& spec, uint32_t seed, double laps,
-                 bool verbose, double speed_swing = 0.0, bool face_travel = false) {
+                 bool verbose, double speed_swing = 0.0, bool face_travel = false,
+                 const SlamParams& params = SlamParams{}) {
   std::mt19937 rng(seed);
   const double speed_mps = 0.3, period_s = 0.2;
   // Enough steps to fly the laps at the slowest speed; the flight ends at the start.
   const int max_steps = static_cast<int>(laps * 36.0 / (speed_mps * (1.0 - speed_swing) * period_s)) + 1;
   double s_m = 0.0;  // distance flown along the path
   heading::StandaloneHeadingEstimator<> heading;
-  StandaloneOrthoSlam<> slam;
+  StandaloneOrthoSlam<> slam(params);
   heading.reset(0.0f);
   slam.reset(Pose2{0.0f, 0.0f, 0.0f});
   LoopRun run;
@@ -120,6 +123,8 @@ LoopRun fly_loop(const World& world, const ScanSpec& spec, uint32_t seed, double
   }
   run.heading_rms_deg = std::sqrt(sum2 / (k + 1));
   run.quality = evaluate_map(slam.map(), world);
+  run.backcorrections = slam.backcorrections();
+  run.loops_closed = slam.loops_closed();
   if (verbose) test::print_map(slam.map());
   return run;
 }
@@ -185,6 +190,31 @@ TEST(SlamLoop, ShortRangeScannerDriftsInTheCorridorsAndTheLoopCloses) {
   // so the map is held to looser bounds here than with the 30 m scanner.
   EXPECT_LE(run.quality.mean_error_m, 0.08);
   EXPECT_GE(run.quality.within_10cm, 0.70);
+}
+
+TEST(SlamLoop, LoopClosingOnTheShortRangeLoopSpreadsTheJumpsBackAndDoesNoHarm) {
+  // The URG-04LX loop with loop closing on: each axis comes back from a dead-reckoned
+  // stretch with a jump of about 0.5 m onto the walls of the start, which is spread back
+  // over that stretch. The walls first seen during the *earlier* stretches (the east and
+  // north walls, 0.14 and 0.07 m off) were mapped where the drift put them and measured
+  // against since: nothing tells the loop how much of its error is theirs, so they keep it
+  // (a least-squares split over both stretches moved them the other way by as much).
+  ScanSpec spec = ScanSpec::urg04lx();
+  spec.noise_sigma_m = 0.01;
+  spec.dropout_probability = 0.02;
+  const LoopRun off = fly_loop(test::ring_world(), spec, 23, 1.0, false, 0.05);
+  SlamParams p;
+  p.loop_closing = true;
+  const LoopRun on = fly_loop(test::ring_world(), spec, 23, 1.0, std::getenv("ICAM_SLAM_VERBOSE") != nullptr, 0.05,
+                              false, p);
+  report("ring loop, URG-04LX 4 m, speed +-5%, loop closing", on);
+  EXPECT_EQ(off.backcorrections, 0u);
+  EXPECT_GE(on.backcorrections, 2u);  // x and y each came back with a jump
+  EXPECT_EQ(on.loops_closed, 0u);     // within the normal search: no wide-search loop
+  EXPECT_LE(on.final_error_m, 0.15);
+  EXPECT_EQ(on.quality.double_lines, 0);
+  EXPECT_LE(on.quality.mean_error_m, off.quality.mean_error_m + 0.002);
+  EXPECT_GE(on.quality.within_10cm, off.quality.within_10cm - 0.01);
 }
 
 TEST(SlamLoop, FacingTheDirectionOfTravelTurnsAQuarterAtEachCorner) {
