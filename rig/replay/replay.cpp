@@ -360,6 +360,7 @@ ReplayResult replay_offline(const CarmenLog& log, const ReplayOptions& o) {
   };
   std::vector<KeyframeAtCreation> created;
   std::vector<long> step_keyframe;  // per estimate: the newest keyframe's seq then (-1: none)
+  const bool loop_trace = std::getenv("ICAM_REPLAY_LOOP_TRACE") != nullptr;
 
   const auto wall_start = std::chrono::steady_clock::now();
   double last_map_s = -std::numeric_limits<double>::infinity();
@@ -419,7 +420,8 @@ ReplayResult replay_offline(const CarmenLog& log, const ReplayOptions& o) {
     r.lines_dropped_full += s.lines_dropped_full;
     r.map_full = r.map_full || s.map_full;
     r.lines_backcorrected += s.lines_backcorrected;
-    if (std::getenv("ICAM_REPLAY_LOOP_TRACE") != nullptr && s.map_updated) {
+    // ICAM_REPLAY_LOOP_TRACE: the wide loop search's outcome at every map update (stderr).
+    if (loop_trace && s.map_updated) {
       for (const icam::slam::LoopMatch* lm : {&s.loop_match_x, &s.loop_match_y}) {
         if (lm->candidates == 0) continue;
         std::fprintf(stderr, "scan %zu %c found %d corr %.3f support %.2f lines %u both %d rival %.2f cands %u full %d anchor %u newest %u%s\n", i,
@@ -459,8 +461,6 @@ ReplayResult replay_offline(const CarmenLog& log, const ReplayOptions& o) {
       const icam::slam::Keyframe& kf = chain[k];
       if (kf.seq >= created.size()) continue;
       dx[kf.seq] = kf.x_m - created[kf.seq].x_m;
-      if (std::getenv("ICAM_REPLAY_LOOP_TRACE") != nullptr)
-        std::fprintf(stderr, "keyframe %u x %.3f (created %.3f) var_x %.4g\n", kf.seq, kf.x_m, created[kf.seq].x_m, kf.var_x_m2);
       dy[kf.seq] = kf.y_m - created[kf.seq].y_m;
       if (k + 1 < chain.size()) {
         const icam::slam::Keyframe& next = chain[k + 1];

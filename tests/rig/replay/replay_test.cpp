@@ -25,6 +25,11 @@ const std::string kDir = std::string(ICAM_SHARED_DIR) + "/datasets/kuemmerle2009
 constexpr double kAcesTransMax_m = 0.55;  // measured 0.502 (1.157 before both)
 constexpr double kAcesMedianMax_m = 0.065;  // measured 0.054 (0.234)
 constexpr double kAcesRotMax_deg = 1.5;  // measured 1.37 (3.70)
+// Loop closing on (`--param slam.loop_closing=1 --param slam.loop_search_m=8`, off by
+// default): the corrected keyframe trajectory (the benchmark's convention) and the poses as
+// estimated at the time.
+constexpr double kAcesLoopCorrectedMax_m = 0.50;  // measured 0.454
+constexpr double kAcesLoopOnlineMax_m = 0.58;     // measured 0.532
 constexpr double kCsailTransMax_m = 2.2;  // measured 1.993 (2.532)
 constexpr double kCsailMedianMax_m = 0.045;  // measured 0.037 (0.191)
 constexpr double kCsailRotMax_deg = 9.0;  // measured 8.27 (16.62)
@@ -56,6 +61,26 @@ TEST(ReplayAces, WithoutOdometryStaysAtOrBelowTheMeasuredError) {
   // The scans measured the move on most steps (the rest: the SLAM's own prediction).
   EXPECT_GT(run.result.scan_odometry_x, run.result.slam_steps * 8 / 10);
   EXPECT_GT(run.result.scan_odometry_y, run.result.slam_steps * 8 / 10);
+}
+
+TEST(ReplayAces, WithLoopClosingTheCorrectedTrajectoryStaysAtOrBelowTheMeasuredError) {
+  ReplayOptions o = real_log_options();
+  EXPECT_FALSE(o.slam.loop_closing);  // off by default (README, "Loop closing")
+  set_param(o, "slam.loop_closing", 1);
+  set_param(o, "slam.loop_search_m", 8);
+  const ReplayRun run = run_replay(kDir + "aces.from-bag.clf.gz", kDir + "aces.relations", o, false);
+  ASSERT_TRUE(run.result.corrected);
+  ASSERT_TRUE(run.score && run.score_online);
+  ASSERT_TRUE(run.score->trans_error_mean_m && run.score_online->trans_error_mean_m);
+  EXPECT_GE(run.result.loops_closed, 1u);
+  EXPECT_GT(run.result.lines_backcorrected, 0u);
+  // The chain covers the whole log at its fixed capacity.
+  EXPECT_GE(run.result.keyframes_thinned, 1u);
+  EXPECT_LE(*run.score->trans_error_mean_m, kAcesLoopCorrectedMax_m);
+  EXPECT_LE(*run.score_online->trans_error_mean_m, kAcesLoopOnlineMax_m);
+  // The back-correction improves on what the SLAM knew at the time.
+  EXPECT_LT(*run.score->trans_error_mean_m, *run.score_online->trans_error_mean_m);
+  EXPECT_DOUBLE_EQ(run.score->relations_covered, 1.0);
 }
 
 TEST(ReplayCsail, WithoutOdometryStaysAtOrBelowTheMeasuredError) {
