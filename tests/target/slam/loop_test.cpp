@@ -202,8 +202,9 @@ TEST(SlamLoop, LoopClosingOnTheShortRangeLoopSpreadsTheJumpsBackAndDoesNoHarm) {
   ScanSpec spec = ScanSpec::urg04lx();
   spec.noise_sigma_m = 0.01;
   spec.dropout_probability = 0.02;
-  const LoopRun off = fly_loop(test::ring_world(), spec, 23, 1.0, false, 0.05);
   SlamParams p;
+  p.loop_closing = false;
+  const LoopRun off = fly_loop(test::ring_world(), spec, 23, 1.0, false, 0.05, false, p);
   p.loop_closing = true;
   const LoopRun on = fly_loop(test::ring_world(), spec, 23, 1.0, std::getenv("ICAM_SLAM_VERBOSE") != nullptr, 0.05,
                               false, p);
