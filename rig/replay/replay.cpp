@@ -120,6 +120,10 @@ void set_param(ReplayOptions& o, const std::string& name, double value) {
     o.track_rotation = value != 0.0;
     return;
   }
+  if (name == "odometry_heading_as_motion") {
+    o.odometry_heading_as_motion = value != 0.0;
+    return;
+  }
   if (name == "scan_odometry") {
     o.scan_odometry = value != 0.0;
     return;
@@ -150,6 +154,14 @@ void set_param(ReplayOptions& o, const std::string& name, double value) {
   }
   if (name == "scan_odometry.count_isolated") {
     o.scan_translation.count_isolated = value != 0.0;
+    return;
+  }
+  if (name == "scan_odometry.coast_s") {
+    o.scan_translation.coast_s = static_cast<float>(value);
+    return;
+  }
+  if (name == "scan_odometry.collinear_ratio") {
+    o.scan_translation.collinear_ratio = static_cast<float>(value);
     return;
   }
   if (name == "scan_odometry.peak_ratio") {
@@ -195,6 +207,7 @@ double get_param(const ReplayOptions& o, const std::string& name) {
   if (name == "heading_rate_gain") return o.heading_rate_gain;
   if (name == "heading_rate_decay") return o.heading_rate_decay;
   if (name == "map_period_s") return o.map_period_s;
+  if (name == "odometry_heading_as_motion") return o.odometry_heading_as_motion ? 1.0 : 0.0;
   if (name == "prediction") return o.slam.prediction == icam::slam::Prediction::kZeroMotion ? 0.0 : 1.0;
   ReplayOptions copy = o;  // the table's accessors take a mutable struct
   for (const ParamEntry& e : kParams) {
@@ -215,7 +228,8 @@ std::vector<std::string> param_names() {
                                 "scan_odometry.min_facing_deg", "scan_odometry.max_range_m",
                                 "scan_odometry.max_speed_mps", "scan_odometry.min_points",
                                 "scan_odometry.grazing_incidence_deg", "scan_odometry.neighbour_points",
-                                "scan_odometry.count_isolated"};
+                                "scan_odometry.count_isolated", "scan_odometry.coast_s",
+                                "scan_odometry.collinear_ratio", "odometry_heading_as_motion"};
   for (const ParamEntry& e : kParams) out.push_back(e.name);
   return out;
 }
@@ -223,6 +237,7 @@ std::vector<std::string> param_names() {
 bool replay_only_param(const std::string& name) {
   static const char* const kReplayOnly[] = {"heading_rate_gain", "heading_rate_decay", "map_period_s",
                                             "heading_rate_horizon_s", "track_rotation", "scan_odometry",
+                                            "odometry_heading_as_motion",
                                             "heading.rotation_search_deg", "heading.rotation_min_weight",
                                             "heading.rotation_min_quality"};
   if (name.rfind("scan_odometry.", 0) == 0) return true;
@@ -344,7 +359,9 @@ ReplayResult replay_offline(const CarmenLog& log, const ReplayOptions& o) {
     const float yaw_before = heading->yaw_rad();
     if (o.use_odometry && i > r.start_scan) {
       const double dyaw = wrap_pi(m.odom.theta_rad - log.scans[i - 1].odom.theta_rad);
-      h = heading->update(buf.scan, yaw_before + static_cast<float>(dyaw));
+      h = heading->update(buf.scan, yaw_before + static_cast<float>(dyaw),
+                          o.odometry_heading_as_motion ? icam::heading::PredictionSource::kVehicleMotion
+                                                       : icam::heading::PredictionSource::kContinuity);
     } else if (o.heading_rate_gain > 0.0) {
       // The learnt rate says little about a gap in the data (ACES: 3 s in a turn).
       const double horizon_s = std::min(dt_s, o.heading_rate_horizon_s);
@@ -366,6 +383,8 @@ ReplayResult replay_offline(const CarmenLog& log, const ReplayOptions& o) {
       const icam::slam::ScanTranslation t = translation->measure(buf.scan, h.yaw_rad, buf.scan.stamp_ms);
       r.scan_odometry_x += t.x.valid ? 1 : 0;
       r.scan_odometry_y += t.y.valid ? 1 : 0;
+      r.scan_odometry_coasted_x += t.x.coasted ? 1 : 0;
+      r.scan_odometry_coasted_y += t.y.coasted ? 1 : 0;
       icam::slam::MotionPrior prior{t.x.move_m, t.y.move_m, t.x.valid, t.y.valid};
       s = slam->step(buf.scan, h.yaw_rad, buf.scan.stamp_ms, update_map, prior);
     } else {

@@ -51,6 +51,13 @@ struct ReplayOptions {
   // by the heading, is OrthoSlam::step's motion prior (MotionPrior).
   bool use_odometry = false;
   bool odometry_position_prior = true;  // false: the heading prior only (the earlier --odometry)
+  // The odometry's yaw change is a vehicle-motion prediction (HeadingEstimator's
+  // PredictionSource::kVehicleMotion, as the SLAM board declares the IMU's): a peak beyond
+  // the track window is a slanted wall, not the axes, until the drift bound and the
+  // confirmation allow it. false: kContinuity, a peak up to max_yaw_change_rad away is
+  // taken at once: on MIT CSAIL (walls at many angles) the heading then re-locked onto
+  // other wall families (rot error 15.5 deg, 4.59 m; with this 2.8 deg, 1.50 m).
+  bool odometry_heading_as_motion = true;
   // Without odometry the heading prediction is the previous heading plus a yaw rate learnt
   // from the scans' own headings (the rig-side stand-in for the UAV's gyro-free constant-rate
   // prediction): a wheeled robot turning on the spot at 40°/s moves 8° per scan, and scans in
@@ -129,6 +136,8 @@ struct ReplayResult {
   std::size_t beams_no_return = 0;  // at or beyond no_return_m, or below min_range_m
   std::size_t scan_odometry_x = 0;  // scans whose displacement along x the scans measured
   std::size_t scan_odometry_y = 0;
+  std::size_t scan_odometry_coasted_x = 0;  // of those, from the last measured velocity (coast_s)
+  std::size_t scan_odometry_coasted_y = 0;
   std::size_t scans_truncated = 0;  // more beams than the firmware's capacity (the rest dropped)
   double run_time_s = 0.0;          // wall clock of the SLAM loop
   double step_us_max = 0.0;

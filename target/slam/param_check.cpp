@@ -78,6 +78,8 @@ ParamIssue check(const ScanTranslationParams& p) {
   ICAM_RETURN_IF_BAD(check_range(p.min_quality, 0.0f, 1.0f, "scan_translation.min_quality"));
   ICAM_RETURN_IF_BAD(check_range(p.peak_flank_m, 0.05f, 1.0f, "scan_translation.peak_flank_m"));
   ICAM_RETURN_IF_BAD(check_range(p.peak_ratio, 0.0f, 1.0f, "scan_translation.peak_ratio"));
+  ICAM_RETURN_IF_BAD(check_range(p.collinear_ratio, 0.0f, 0.2f, "scan_translation.collinear_ratio"));
+  ICAM_RETURN_IF_BAD(check_range(p.coast_s, 0.0f, 10.0f, "scan_translation.coast_s"));
   return {};
 }
 

@@ -27,7 +27,10 @@ void add(float* bins, float bin_width_m, float position_m, float weight) {
 ScanTranslationTracker::ScanTranslationTracker(PointScratch points, const ScanTranslationParams& params)
     : params_(params), points_(points) {}
 
-void ScanTranslationTracker::reset() { has_previous_ = false; }
+void ScanTranslationTracker::reset() {
+  has_previous_ = false;
+  have_velocity_[0] = have_velocity_[1] = false;
+}
 
 void ScanTranslationTracker::fill(const Scan& scan, float yaw_rad) {
   points_.clear();
@@ -64,8 +67,20 @@ void ScanTranslationTracker::fill(const Scan& scan, float yaw_rad) {
     const Point2& p = points_[i];
     // The chord between the neighbours k points away on each side that lie on the same
     // surface (the point itself on a side without one); none on either side: isolated.
-    const uint16_t lo = i >= k && same_surface(i, static_cast<uint16_t>(i - k)) ? static_cast<uint16_t>(i - k) : i;
-    const uint16_t hi = i + k < n && same_surface(i, static_cast<uint16_t>(i + k)) ? static_cast<uint16_t>(i + k) : i;
+    uint16_t lo = i >= k && same_surface(i, static_cast<uint16_t>(i - k)) ? static_cast<uint16_t>(i - k) : i;
+    uint16_t hi = i + k < n && same_surface(i, static_cast<uint16_t>(i + k)) ? static_cast<uint16_t>(i + k) : i;
+    if (lo == hi && params_.collinear_ratio > 0.0f && i >= k && i + k < n) {
+      // Far-apart neighbours in line with the point: a wall at a grazing angle.
+      const Point2& a = points_[i - k];
+      const Point2& b = points_[i + k];
+      const float len = distance_m(a, b);
+      const float off_chord_m =
+          len > 0.0f ? fabsf((b.x_m - a.x_m) * (p.y_m - a.y_m) - (b.y_m - a.y_m) * (p.x_m - a.x_m)) / len : 0.0f;
+      if (len > 0.0f && off_chord_m <= params_.collinear_ratio * len) {
+        lo = static_cast<uint16_t>(i - k);
+        hi = static_cast<uint16_t>(i + k);
+      }
+    }
     bool faces_x = params_.count_isolated, faces_y = params_.count_isolated;
     if (lo != hi) {
       const Point2& a = points_[lo];
@@ -147,6 +162,7 @@ ScanTranslation ScanTranslationTracker::measure(const Scan& scan, float yaw_rad,
   ScanTranslation out;
   if (!isfinite(yaw_rad)) {
     has_previous_ = false;  // the scan cannot be placed: the next one has nothing to compare with
+    have_velocity_[0] = have_velocity_[1] = false;
     return out;
   }
   fill(scan, yaw_rad);
@@ -156,6 +172,22 @@ ScanTranslation ScanTranslationTracker::measure(const Scan& scan, float yaw_rad,
     const float reach_m = params_.max_speed_mps * dt_s + params_.search_margin_m;
     out.x = correlate(now_[0], before_[0], reach_m);
     out.y = correlate(now_[1], before_[1], reach_m);
+    AxisTranslation* axes[2] = {&out.x, &out.y};
+    for (uint8_t a = 0; a < 2; ++a) {
+      AxisTranslation& t = *axes[a];
+      if (t.valid) {
+        if (dt_s > 0.0f) velocity_mps_[a] = t.move_m / dt_s;
+        have_velocity_[a] = dt_s > 0.0f || have_velocity_[a];
+        since_measured_s_[a] = 0.0f;
+        continue;
+      }
+      since_measured_s_[a] += dt_s;
+      if (have_velocity_[a] && since_measured_s_[a] <= params_.coast_s) {
+        t.valid = true;
+        t.coasted = true;
+        t.move_m = velocity_mps_[a] * dt_s;
+      }
+    }
   }
   before_[0] = now_[0];
   before_[1] = now_[1];

@@ -8,7 +8,9 @@
 // moves with the vehicle and would pull the answer to zero) is correlated with the previous
 // scan's, within the distance the vehicle can have moved. The peak is refined by a parabola.
 // An axis whose correlation has no clear peak (a featureless corridor, no surfaces across
-// it) is not measured. The result is OrthoSlam::step's MotionPrior, per axis.
+// it) is not measured, unless it was measured shortly before: then the vehicle is taken to
+// keep the velocity last measured on it (coast_s). The result is OrthoSlam::step's
+// MotionPrior, per axis.
 #pragma once
 #include <stdint.h>
 
@@ -46,6 +48,16 @@ struct ScanTranslationParams {
   // a grazing angle, whose points lie at fixed bearings and so move with the vehicle) count
   // for both axes.
   bool count_isolated = true;
+  // A point whose neighbours k points away are too far apart for the same surface is still
+  // on one when it lies within this fraction of their chord's length from the chord, 0 .. 0.2
+  // (0: off): the three points are on a straight wall seen at a grazing angle, not clutter.
+  // Such a wall's points lie at fixed bearings and move with the vehicle; counted as isolated
+  // points for the axis along the wall they pull the correlation towards zero motion. On ACES
+  // (odometry as the reference) 0.02 takes the tracker's slope along y from 0.89 to 0.96 and
+  // along x from 0.955 to 0.970, but it also leaves more corridor scans unmeasured (the
+  // grazing points were what "measured" them), and with the SLAM the short relations get
+  // worse (rig/replay/README.md, "Scan odometry's bias"), so it is off.
+  float collinear_ratio = 0.0f;
   // Each scan needs at least this many counted points for an axis, 3 .. 500.
   uint16_t min_points = 20;
   // Normalised correlation at the peak below this is not a measurement, 0 .. 1.
@@ -54,6 +66,12 @@ struct ScanTranslationParams {
   // (within the search), must be below peak_ratio of the peak's, 0 .. 1.
   float peak_flank_m = 0.25f;
   float peak_ratio = 0.8f;
+  // An axis without a measurement reports the velocity last measured on it times the time
+  // since the previous scan for up to this long after that measurement [s], 0 .. 10 (0:
+  // never): a stretch of corridor with nothing across it is short (a few scans between door
+  // frames) and the vehicle keeps moving through it; zero motion there loses the move. On
+  // ACES (no odometry) the relations spanning <= 2 s: 0.099 m without, 0.085 m with 2 s.
+  float coast_s = 2.0f;
 };
 
 // Bins of one axis's histogram (12 m either side at 5 cm).
@@ -64,6 +82,8 @@ struct AxisTranslation {
   float move_m = 0.0f;    // displacement of the vehicle along the axis since the previous scan
   float quality = 0.0f;   // normalised correlation at the peak
   uint16_t points = 0;    // of the current scan counted for this axis
+  // valid from the last measured velocity (ScanTranslationParams::coast_s), not measured.
+  bool coasted = false;
 };
 
 struct ScanTranslation {
@@ -97,6 +117,10 @@ class ScanTranslationTracker {
   Histogram before_[2] = {};
   bool has_previous_ = false;
   uint32_t previous_ms_ = 0;
+  // Per axis (x, y): the velocity last measured [m/s] and the time since [s] (coast_s).
+  float velocity_mps_[2] = {0.0f, 0.0f};
+  float since_measured_s_[2] = {0.0f, 0.0f};
+  bool have_velocity_[2] = {false, false};
 };
 
 // A tracker with a points buffer of its own (tests, rig/replay).
