@@ -21,21 +21,24 @@ namespace {
 const std::string kDir = std::string(ICAM_SHARED_DIR) + "/datasets/kuemmerle2009/";
 
 // Measured (README) + margin.
-// Without odometry: the scans' own turn (heading) and move (scan odometry) as the prior.
-constexpr double kAcesTransMax_m = 0.55;  // measured 0.502 (1.157 before both)
-constexpr double kAcesMedianMax_m = 0.065;  // measured 0.054 (0.234)
+// Without odometry: the scans' own turn (heading) and move (scan odometry, coasting 2 s over
+// scans that do not measure an axis) as the prior.
+constexpr double kAcesTransMax_m = 0.30;  // measured 0.269 (0.502 without coasting, 1.157 before scan odometry)
+constexpr double kAcesMedianMax_m = 0.060;  // measured 0.050 (0.054, 0.234)
 constexpr double kAcesRotMax_deg = 1.5;  // measured 1.37 (3.70)
-constexpr double kCsailTransMax_m = 2.2;  // measured 1.993 (2.532)
-constexpr double kCsailMedianMax_m = 0.045;  // measured 0.037 (0.191)
+constexpr double kCsailTransMax_m = 2.3;  // measured 2.112 (1.993 without coasting, 2.532)
+constexpr double kCsailMedianMax_m = 0.045;  // measured 0.036 (0.037, 0.191)
 constexpr double kCsailRotMax_deg = 9.0;  // measured 8.27 (16.62)
-constexpr double kAcesOdoHeadingTransMax_m = 0.47;  // heading prior only: measured 0.429
-constexpr double kAcesOdoRotMax_deg = 0.9;  // measured 0.83 (heading prior, with or without position prior)
+// With odometry its yaw change is a vehicle-motion prediction (odometry_heading_as_motion).
+constexpr double kAcesOdoHeadingTransMax_m = 0.58;  // heading prior only: measured 0.538 (0.429 as continuity)
+constexpr double kAcesOdoRotMax_deg = 0.9;  // measured 0.82 (heading prior, with or without position prior)
 constexpr double kAcesOdoTransMax_m = 0.12;  // heading + position prior: measured 0.108
 constexpr double kAcesOdoMedianMax_m = 0.045;  // measured 0.037
-// MIT CSAIL with the odometry prior: the mean is dominated by the relations spanning a
-// heading flip (rot 15.5°), the median is what the position prior fixed (0.177 -> 0.038 m).
-constexpr double kCsailOdoTransMax_m = 5.0;  // measured 4.591
-constexpr double kCsailOdoMedianMax_m = 0.045;  // measured 0.038
+// MIT CSAIL with the odometry prior: read as continuity the heading re-locked onto other
+// wall families (rot 15.5°, 4.591 m); as vehicle motion it does not.
+constexpr double kCsailOdoTransMax_m = 1.65;  // measured 1.496
+constexpr double kCsailOdoMedianMax_m = 0.045;  // measured 0.039
+constexpr double kCsailOdoRotMax_deg = 3.2;  // measured 2.78
 
 TEST(ReplayAces, WithoutOdometryStaysAtOrBelowTheMeasuredError) {
   const ReplayRun run = run_replay(kDir + "aces.from-bag.clf.gz", kDir + "aces.relations", real_log_options(), false);
@@ -56,6 +59,9 @@ TEST(ReplayAces, WithoutOdometryStaysAtOrBelowTheMeasuredError) {
   // The scans measured the move on most steps (the rest: the SLAM's own prediction).
   EXPECT_GT(run.result.scan_odometry_x, run.result.slam_steps * 8 / 10);
   EXPECT_GT(run.result.scan_odometry_y, run.result.slam_steps * 8 / 10);
+  // ... some of them from the velocity measured just before (coasting).
+  EXPECT_GT(run.result.scan_odometry_coasted_x + run.result.scan_odometry_coasted_y, 0u);
+  EXPECT_LT(run.result.scan_odometry_coasted_x, run.result.scan_odometry_x / 5);
 }
 
 TEST(ReplayCsail, WithoutOdometryStaysAtOrBelowTheMeasuredError) {
@@ -95,6 +101,7 @@ TEST(ReplayAces, WithOdometryPositionPriorStaysAtOrBelowTheMeasuredError) {
 TEST(ReplayCsail, WithOdometryPositionPriorStaysAtOrBelowTheMeasuredError) {
   ReplayOptions o = real_log_options();
   o.use_odometry = true;
+  ASSERT_TRUE(o.odometry_heading_as_motion);  // what --odometry does
   const ReplayRun run = run_replay(kDir + "mit-csail.clf.gz", kDir + "mit-csail.relations", o, false);
   EXPECT_TRUE(run.log.errors.empty());
   EXPECT_EQ(run.result.slam_steps, 1988u);
@@ -103,6 +110,33 @@ TEST(ReplayCsail, WithOdometryPositionPriorStaysAtOrBelowTheMeasuredError) {
   EXPECT_DOUBLE_EQ(run.score->relations_covered, 1.0);
   EXPECT_LE(*run.score->trans_error_mean_m, kCsailOdoTransMax_m);
   EXPECT_LE(*run.score->trans_error_median_m, kCsailOdoMedianMax_m);
+  EXPECT_LE(*run.score->rot_error_mean_deg, kCsailOdoRotMax_deg);
+}
+
+// More information must not make it worse: on both logs --odometry is at or below the run
+// without it, in translation and rotation.
+TEST(ReplayRealLogs, OdometryIsNeverWorseThanWithout) {
+  for (const char* name : {"aces", "mit-csail"}) {
+    const std::string log = kDir + name + (std::string(name) == "aces" ? ".from-bag.clf.gz" : ".clf.gz");
+    ReplayOptions with = real_log_options();
+    with.use_odometry = true;
+    const ReplayRun a = run_replay(log, kDir + name + ".relations", real_log_options(), false);
+    const ReplayRun b = run_replay(log, kDir + name + ".relations", with, false);
+    ASSERT_TRUE(a.score && a.score->trans_error_mean_m && b.score && b.score->trans_error_mean_m) << name;
+    EXPECT_LE(*b.score->trans_error_mean_m, *a.score->trans_error_mean_m) << name;
+    EXPECT_LE(*b.score->rot_error_mean_deg, *a.score->rot_error_mean_deg) << name;
+  }
+}
+
+// The defect the vehicle-motion reading fixes: the odometry's yaw change read as continuity
+// lets a peak up to max_yaw_change_rad away capture the heading (CSAIL: walls at many angles).
+TEST(ReplayCsail, OdometryReadAsContinuityReLocksOntoOtherWalls) {
+  ReplayOptions o = real_log_options();
+  o.use_odometry = true;
+  o.odometry_heading_as_motion = false;
+  const ReplayRun run = run_replay(kDir + "mit-csail.clf.gz", kDir + "mit-csail.relations", o, false);
+  ASSERT_TRUE(run.score && run.score->rot_error_mean_deg);
+  EXPECT_GT(*run.score->rot_error_mean_deg, 3.0 * kCsailOdoRotMax_deg);  // measured 15.5 deg
 }
 
 TEST(ReplayAces, WritesTheReportWithTheContractedMetrics) {

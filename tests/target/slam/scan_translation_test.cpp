@@ -120,6 +120,104 @@ TEST(ScanTranslation, ResetAndAnUnplaceableScanForgetThePreviousScan) {
   EXPECT_FALSE(t.measure(a.scan, 0.0f, 4 * kPeriodMs).y.valid);  // the NaN scan was not kept
 }
 
+// A robot driving into a featureless corridor from one with recesses: the last measured
+// velocity carries the axis along the corridor for coast_s, then the axis is unmeasured.
+TEST(ScanTranslation, AnAxisJustMeasuredCoastsOnItsVelocityForCoastSeconds) {
+  const World recesses = corridor_with_recesses();
+  const World plain = featureless_corridor();
+  std::mt19937 rng(26);
+  ScanTranslationParams p;
+  p.coast_s = 1.0f;
+  StandaloneScanTranslationTracker<> t(p);
+  constexpr double kSpeed_mps = 0.6;
+  const double step_m = kSpeed_mps * kPeriodMs * 1e-3;  // 0.15 m a scan
+  int k = 0;
+  auto scan_at = [&](const World& w) {
+    SimScan s;
+    make_scan(w, step_m * k, 0.0, 0.0, sick_8m(), rng, static_cast<uint32_t>(k) * kPeriodMs, s);
+    const ScanTranslation m = t.measure(s.scan, 0.0f, static_cast<uint32_t>(k) * kPeriodMs);
+    ++k;
+    return m;
+  };
+  for (int j = 0; j < 6; ++j) {
+    const ScanTranslation m = scan_at(recesses);
+    if (j == 0) continue;
+    ASSERT_TRUE(m.x.valid) << j;
+    EXPECT_FALSE(m.x.coasted) << j;
+  }
+  // Into the featureless corridor: no surface across x any more.
+  for (int j = 1; j <= 8; ++j) {
+    const ScanTranslation m = scan_at(plain);
+    const bool within = j * kPeriodMs <= 1000;
+    EXPECT_EQ(m.x.valid, within) << j;
+    EXPECT_EQ(m.x.coasted, within) << j;
+    if (within) {
+      EXPECT_NEAR(m.x.move_m, step_m, 0.02) << j;  // the last measured velocity, not zero
+    }
+    EXPECT_TRUE(m.y.valid) << j;  // the side walls still measure y
+    EXPECT_FALSE(m.y.coasted) << j;
+  }
+}
+
+TEST(ScanTranslation, WithoutCoastingOrAfterResetAnUnmeasuredAxisStaysUnmeasured) {
+  const World recesses = corridor_with_recesses();
+  const World plain = featureless_corridor();
+  for (const bool reset : {false, true}) {
+    std::mt19937 rng(27);
+    ScanTranslationParams p;
+    p.coast_s = reset ? 2.0f : 0.0f;
+    StandaloneScanTranslationTracker<> t(p);
+    SimScan a, b, c, d;
+    make_scan(recesses, 0.0, 0.0, 0.0, sick_8m(), rng, 0, a);
+    make_scan(recesses, 0.15, 0.0, 0.0, sick_8m(), rng, kPeriodMs, b);
+    (void)t.measure(a.scan, 0.0f, 0);
+    ASSERT_TRUE(t.measure(b.scan, 0.0f, kPeriodMs).x.valid);
+    if (reset) {
+      t.reset();
+      make_scan(plain, 0.3, 0.0, 0.0, sick_8m(), rng, 2 * kPeriodMs, c);
+      (void)t.measure(c.scan, 0.0f, 2 * kPeriodMs);  // nothing to compare with
+    }
+    make_scan(plain, 0.45, 0.0, 0.0, sick_8m(), rng, 3 * kPeriodMs, d);
+    const ScanTranslation m = t.measure(d.scan, 0.0f, 3 * kPeriodMs);
+    EXPECT_FALSE(m.x.valid) << (reset ? "after reset" : "coast_s 0") << " moved " << m.x.move_m;
+    EXPECT_FALSE(m.x.coasted);
+  }
+}
+
+// A wall seen at a grazing angle: its far points lie at fixed bearings, too far apart for
+// the neighbour test, so they count as isolated points for both axes and move with the
+// vehicle. collinear_ratio recognises them as the wall they are (they then face only y).
+TEST(ScanTranslation, CollinearGrazingPointsAreNotIsolated) {
+  // A corridor 2 m wide, a short plate across x at x = 4 m: only the plate faces x.
+  World w;
+  w.add(-50.0, 1.0, 50.0, 1.0);
+  w.add(-50.0, -1.0, 50.0, -1.0);
+  w.add(4.0, -0.6, 4.0, 0.2);
+  ScanSpec spec = sick_8m();
+  spec.noise_sigma_m = 0.0;
+  std::mt19937 rng(28);
+  auto x_points = [&](float collinear_ratio) {
+    ScanTranslationParams p;
+    p.collinear_ratio = collinear_ratio;
+    StandaloneScanTranslationTracker<> t(p);
+    SimScan s;
+    make_scan(w, 0.0, 0.0, 0.0, spec, rng, 0, s);
+    (void)t.measure(s.scan, 0.0f, 0);
+    make_scan(w, 0.1, 0.0, 0.0, spec, rng, kPeriodMs, s);
+    return t.measure(s.scan, 0.0f, kPeriodMs).x.points;
+  };
+  const uint16_t without = x_points(0.0f);
+  const uint16_t with = x_points(0.02f);
+  // The plate: 0.8 m at 4 m, about 11 beams. The walls' points beyond ~4 m (2 beams more
+  // than 0.6 m apart) whose neighbours on both sides are that far are isolated (those next
+  // to the 8 m cut or the plate have a one-sided chord): 5 of them (measured), in line
+  // with their neighbours.
+  std::printf("points counted for x: %u without, %u with the collinearity test\n", without, with);
+  EXPECT_GE(without, with + 4) << "the grazing walls' points counted for x";
+  EXPECT_GE(with, 8u);
+  EXPECT_LE(with, 16u);
+}
+
 // The SLAM along the corridor with recesses; with_tracker: the tracker's move is the prior.
 double slam_x_error(bool with_tracker) {
   const World w = corridor_with_recesses();
