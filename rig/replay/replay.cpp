@@ -120,6 +120,10 @@ void set_param(ReplayOptions& o, const std::string& name, double value) {
     o.track_rotation = value != 0.0;
     return;
   }
+  if (name == "heading.track_rotation") {
+    o.heading.track_rotation = value != 0.0;
+    return;
+  }
   if (name == "odometry_heading_as_motion") {
     o.odometry_heading_as_motion = value != 0.0;
     return;
@@ -208,6 +212,7 @@ double get_param(const ReplayOptions& o, const std::string& name) {
   if (name == "heading_rate_decay") return o.heading_rate_decay;
   if (name == "map_period_s") return o.map_period_s;
   if (name == "odometry_heading_as_motion") return o.odometry_heading_as_motion ? 1.0 : 0.0;
+  if (name == "heading.track_rotation") return o.heading.track_rotation ? 1.0 : 0.0;
   if (name == "prediction") return o.slam.prediction == icam::slam::Prediction::kZeroMotion ? 0.0 : 1.0;
   ReplayOptions copy = o;  // the table's accessors take a mutable struct
   for (const ParamEntry& e : kParams) {
@@ -229,7 +234,8 @@ std::vector<std::string> param_names() {
                                 "scan_odometry.max_speed_mps", "scan_odometry.min_points",
                                 "scan_odometry.grazing_incidence_deg", "scan_odometry.neighbour_points",
                                 "scan_odometry.count_isolated", "scan_odometry.coast_s",
-                                "scan_odometry.collinear_ratio", "odometry_heading_as_motion"};
+                                "scan_odometry.collinear_ratio", "odometry_heading_as_motion",
+                                "heading.track_rotation"};
   for (const ParamEntry& e : kParams) out.push_back(e.name);
   return out;
 }
@@ -237,9 +243,7 @@ std::vector<std::string> param_names() {
 bool replay_only_param(const std::string& name) {
   static const char* const kReplayOnly[] = {"heading_rate_gain", "heading_rate_decay", "map_period_s",
                                             "heading_rate_horizon_s", "track_rotation", "scan_odometry",
-                                            "odometry_heading_as_motion",
-                                            "heading.rotation_search_deg", "heading.rotation_min_weight",
-                                            "heading.rotation_min_quality"};
+                                            "odometry_heading_as_motion"};
   if (name.rfind("scan_odometry.", 0) == 0) return true;
   return std::find(std::begin(kReplayOnly), std::end(kReplayOnly), name) != std::end(kReplayOnly);
 }

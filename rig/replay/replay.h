@@ -150,9 +150,12 @@ void set_param(ReplayOptions& options, const std::string& name, double value);
 // The names set_param knows.
 std::vector<std::string> param_names();
 // Offline-only parameters, not passed to the board through the wire: the board has its own
-// map period and heading prediction (the vehicle's yaw), no learnt yaw rate, no measured
-// turn between scans (its firmware default keeps HeadingParams::track_rotation off) and no
-// scan odometry.
+// map period and heading prediction (the vehicle's yaw), no learnt yaw rate and no scan
+// odometry. The measured turn between scans is two switches: "track_rotation" is the
+// offline replay's (it stands down with odometry), "heading.track_rotation" the board's
+// (HeadingParams::track_rotation, off as on the UAV unless given: through the wire on ACES it
+// moved 1.241 -> 1.161 m but rot 5.33 -> 6.47 deg, rig/replay/README.md); offline it is
+// overridden by "track_rotation". The heading.rotation_* parameters reach both.
 bool replay_only_param(const std::string& name);
 
 // The options this replay uses on the real logs by default (README: how they were chosen).

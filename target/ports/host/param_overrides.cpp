@@ -12,7 +12,7 @@ constexpr float kRadPerDeg = 3.14159265358979f / 180.0f;
 constexpr size_t kMaxNameChars = 48;
 constexpr float kMaxCount = 65535.0f;
 
-enum class Kind : uint8_t { kMetres, kDegrees, kCount, kPrediction, kInitialYaw, kLaserStartStep, kLaserEndStep, kLaserCluster };
+enum class Kind : uint8_t { kMetres, kDegrees, kCount, kFlag, kPrediction, kInitialYaw, kLaserStartStep, kLaserEndStep, kLaserCluster };
 
 struct Entry {
   const char* name;
@@ -20,13 +20,15 @@ struct Entry {
   float slam::SlamParams::*slam_float;
   uint16_t slam::SlamParams::*slam_count;
   float heading::HeadingParams::*heading_float;
+  bool heading::HeadingParams::*heading_flag;  // kFlag: 0 or 1
 };
 
-constexpr Entry slam_f(const char* n, float slam::SlamParams::*f) { return {n, Kind::kMetres, f, nullptr, nullptr}; }
-constexpr Entry slam_deg(const char* n, float slam::SlamParams::*f) { return {n, Kind::kDegrees, f, nullptr, nullptr}; }
-constexpr Entry slam_n(const char* n, uint16_t slam::SlamParams::*f) { return {n, Kind::kCount, nullptr, f, nullptr}; }
-constexpr Entry head_f(const char* n, float heading::HeadingParams::*f) { return {n, Kind::kMetres, nullptr, nullptr, f}; }
-constexpr Entry head_deg(const char* n, float heading::HeadingParams::*f) { return {n, Kind::kDegrees, nullptr, nullptr, f}; }
+constexpr Entry slam_f(const char* n, float slam::SlamParams::*f) { return {n, Kind::kMetres, f, nullptr, nullptr, nullptr}; }
+constexpr Entry slam_deg(const char* n, float slam::SlamParams::*f) { return {n, Kind::kDegrees, f, nullptr, nullptr, nullptr}; }
+constexpr Entry slam_n(const char* n, uint16_t slam::SlamParams::*f) { return {n, Kind::kCount, nullptr, f, nullptr, nullptr}; }
+constexpr Entry head_f(const char* n, float heading::HeadingParams::*f) { return {n, Kind::kMetres, nullptr, nullptr, f, nullptr}; }
+constexpr Entry head_deg(const char* n, float heading::HeadingParams::*f) { return {n, Kind::kDegrees, nullptr, nullptr, f, nullptr}; }
+constexpr Entry head_flag(const char* n, bool heading::HeadingParams::*f) { return {n, Kind::kFlag, nullptr, nullptr, nullptr, f}; }
 
 using S = slam::SlamParams;
 using H = heading::HeadingParams;
@@ -56,7 +58,7 @@ const Entry kEntries[] = {
     slam_deg("slam.min_incidence_deg", &S::min_incidence_rad),
     slam_f("slam.end_weight_m", &S::end_weight_m),
     slam_f("slam.motion_prior_error_per_m", &S::motion_prior_error_per_m),
-    {"prediction", Kind::kPrediction, nullptr, nullptr, nullptr},
+    {"prediction", Kind::kPrediction, nullptr, nullptr, nullptr, nullptr},
     head_f("heading.fit_radius_m", &H::fit_radius_m),
     head_f("heading.surface_gap_m", &H::surface_gap_m),
     head_f("heading.fit_min_linearity", &H::fit_min_linearity),
@@ -66,12 +68,18 @@ const Entry kEntries[] = {
     head_deg("heading.track_window_deg", &H::track_window_rad),
     head_deg("heading.refine_half_width_deg", &H::refine_half_width_rad),
     head_deg("heading.run_max_deviation_deg", &H::run_max_deviation_rad),
-    {"initial_yaw_deg", Kind::kInitialYaw, nullptr, nullptr, nullptr},
+    // The turn between scans from their own surface directions (scan_rotation.h): off on the
+    // UAV (its IMU's yaw change is the prediction), on for the real-log replay's board.
+    head_flag("heading.track_rotation", &H::track_rotation),
+    head_deg("heading.rotation_search_deg", &H::rotation_search_rad),
+    head_f("heading.rotation_min_weight", &H::rotation_min_weight),
+    head_f("heading.rotation_min_quality", &H::rotation_min_quality),
+    {"initial_yaw_deg", Kind::kInitialYaw, nullptr, nullptr, nullptr, nullptr},
     // The steps the board asks the laser for (scip_client_params.h); the client checks them
     // against the sensor's PP at connection (a range beyond its capacity fails there).
-    {"laser.start_step", Kind::kLaserStartStep, nullptr, nullptr, nullptr},
-    {"laser.end_step", Kind::kLaserEndStep, nullptr, nullptr, nullptr},
-    {"laser.cluster", Kind::kLaserCluster, nullptr, nullptr, nullptr},
+    {"laser.start_step", Kind::kLaserStartStep, nullptr, nullptr, nullptr, nullptr},
+    {"laser.end_step", Kind::kLaserEndStep, nullptr, nullptr, nullptr, nullptr},
+    {"laser.cluster", Kind::kLaserCluster, nullptr, nullptr, nullptr, nullptr},
 };
 
 constexpr float kMaxStep = 9999.0f;   // four decimal digits on the wire
@@ -105,6 +113,10 @@ ParamError apply_param(const char* text, apps::SlamBoardParams* p) {
       if (!(v >= 0.0f && v <= kMaxCount) || v != floorf(v)) return ParamError::kOutOfRange;
       p->slam.*(e->slam_count) = static_cast<uint16_t>(v);
       break;
+    case Kind::kFlag:
+      if (v != 0.0f && v != 1.0f) return ParamError::kOutOfRange;
+      p->heading.*(e->heading_flag) = v != 0.0f;
+      break;
     case Kind::kPrediction:
       if (v != 0.0f && v != 1.0f) return ParamError::kOutOfRange;
       p->slam.prediction = v == 0.0f ? slam::Prediction::kZeroMotion : slam::Prediction::kConstantVelocity;
@@ -131,7 +143,7 @@ const char* describe(ParamError e) {
     case ParamError::kNoEquals: return "expected NAME=VALUE";
     case ParamError::kUnknownName: return "unknown parameter name";
     case ParamError::kBadNumber: return "VALUE is not a finite number";
-    case ParamError::kOutOfRange: return "VALUE out of range (counts 0..65535, prediction 0 or 1, laser steps 0..9999, cluster 1..99)";
+    case ParamError::kOutOfRange: return "VALUE out of range (counts 0..65535, prediction and flags 0 or 1, laser steps 0..9999, cluster 1..99)";
   }
   return "?";
 }

@@ -34,6 +34,11 @@ TEST(HostParams, SetsTheNamedFieldInItsUnits) {
   EXPECT_EQ(p.laser.start_step, 180);
   EXPECT_EQ(p.laser.end_step, 900);
   EXPECT_EQ(p.laser.cluster, 1);
+  EXPECT_FALSE(p.heading.track_rotation);  // the UAV's default: its IMU predicts the turn
+  EXPECT_EQ(apply_param("heading.track_rotation=1", &p), ParamError::kNone);
+  EXPECT_TRUE(p.heading.track_rotation);
+  EXPECT_EQ(apply_param("heading.rotation_search_deg=30", &p), ParamError::kNone);
+  EXPECT_NEAR(p.heading.rotation_search_rad, M_PI / 6.0, 1e-6);
 }
 
 TEST(HostParams, BadTextIsRefusedAndChangesNothing) {
@@ -48,12 +53,14 @@ TEST(HostParams, BadTextIsRefusedAndChangesNothing) {
   EXPECT_EQ(apply_param("slam.line_min_points=1.5", &p), ParamError::kOutOfRange);
   EXPECT_EQ(apply_param("slam.line_min_points=-1", &p), ParamError::kOutOfRange);
   EXPECT_EQ(apply_param("prediction=2", &p), ParamError::kOutOfRange);
+  EXPECT_EQ(apply_param("heading.track_rotation=0.5", &p), ParamError::kOutOfRange);
   EXPECT_EQ(apply_param("laser.cluster=0", &p), ParamError::kOutOfRange);
   EXPECT_EQ(apply_param("laser.cluster=100", &p), ParamError::kOutOfRange);
   EXPECT_EQ(apply_param("laser.end_step=10000", &p), ParamError::kOutOfRange);
   EXPECT_FLOAT_EQ(p.slam.max_range_used_m, before.slam.max_range_used_m);
   EXPECT_EQ(p.slam.line_min_points, before.slam.line_min_points);
   EXPECT_EQ(p.slam.prediction, before.slam.prediction);
+  EXPECT_EQ(p.heading.track_rotation, before.heading.track_rotation);
   EXPECT_EQ(p.laser.cluster, before.laser.cluster);
   EXPECT_EQ(p.laser.end_step, before.laser.end_step);
 }
@@ -72,6 +79,9 @@ TEST(HostParams, TheReplayOnlyParametersAreTheRigs) {
   EXPECT_TRUE(rig::replay::replay_only_param("heading_rate_gain"));
   EXPECT_TRUE(rig::replay::replay_only_param("track_rotation"));
   EXPECT_TRUE(rig::replay::replay_only_param("scan_odometry.min_quality"));
+  EXPECT_TRUE(rig::replay::replay_only_param("odometry_heading_as_motion"));
+  EXPECT_FALSE(rig::replay::replay_only_param("heading.rotation_min_quality"));  // the board's measured turn
+  EXPECT_FALSE(rig::replay::replay_only_param("heading.track_rotation"));
   EXPECT_FALSE(rig::replay::replay_only_param("slam.max_range_used_m"));
   EXPECT_FALSE(rig::replay::replay_only_param("heading.min_quality"));
 }
@@ -82,6 +92,9 @@ TEST(HostParams, TheReplayReadsBackWhatItSet) {
   EXPECT_NEAR(rig::replay::get_param(o, "slam.min_incidence_deg"), 7.0, 1e-5);
   rig::replay::set_param(o, "slam.line_min_points", 12);
   EXPECT_EQ(rig::replay::get_param(o, "slam.line_min_points"), 12.0);
+  EXPECT_EQ(rig::replay::get_param(o, "heading.track_rotation"), 0.0);  // the board's default
+  rig::replay::set_param(o, "heading.track_rotation", 1);
+  EXPECT_EQ(rig::replay::get_param(o, "heading.track_rotation"), 1.0);
   EXPECT_THROW(rig::replay::get_param(o, "slam.nope"), std::invalid_argument);
 }
 
