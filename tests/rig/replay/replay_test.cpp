@@ -139,6 +139,19 @@ TEST(ReplayCsail, OdometryReadAsContinuityReLocksOntoOtherWalls) {
   EXPECT_GT(*run.score->rot_error_mean_deg, 3.0 * kCsailOdoRotMax_deg);  // measured 15.5 deg
 }
 
+// The infinite corridor (GMapping keyframes about 1 m apart on a nominal 1 s clock): the
+// longest straight run of the reference path (155.2 m) must not collapse. Scan odometry
+// coasting over the keyframes that see nothing across the corridor: 48.7 -> 78.9 m.
+TEST(ReplayInfiniteCorridor, TheLongStraightRunDoesNotCollapse) {
+  const std::string log = std::string(ICAM_SHARED_DIR) + "/datasets/radish-corrected/infinite-corridor-corrected.log.gz";
+  const ReplayRun run = run_replay(log, std::nullopt, real_log_options(), true);
+  ASSERT_TRUE(run.result.started);
+  EXPECT_TRUE(run.result.nominal_clock);
+  ASSERT_TRUE(run.reference);
+  EXPECT_NEAR(run.reference->run.reference_length_m, 155.2, 0.1);
+  EXPECT_GE(run.reference->length_ratio, 0.45);  // measured 0.509 (78.9 m)
+}
+
 TEST(ReplayAces, WritesTheReportWithTheContractedMetrics) {
   const ReplayRun run = run_replay(kDir + "aces.from-bag.clf.gz", kDir + "aces.relations", real_log_options(), false);
   const std::filesystem::path dir = std::filesystem::path(ICAM_BINARY_DIR) / "replay_test_out";
