@@ -29,6 +29,10 @@ constexpr double kDeviceStepS = 0.001;        // s: the devices advance in 1 ms 
 constexpr uint32_t kLaserBitRate = 115200;    // bit/s: icam-host's default laser tty rate
 constexpr uint32_t kTelemetryBitRate = 115200;
 constexpr double kDegPerRad = 180.0 / M_PI;
+constexpr double kBoardScanPeriodS = 0.2;   // s: the board's scans (SlamBoardParams::scan_period_ms)
+constexpr double kBoardFrozenScans = 2.0;   // ScanHealthParams::frozen_scans's default
+constexpr double kMaxFrozenScans = 50.0;    // ... and its range's top
+constexpr double kCopyEpsilon = 1e-9;       // a period of exactly k sweeps is k, not k + 1
 constexpr double kProgressPeriodS = 1.0;      // s of wall time between progress lines
 constexpr double kCopyShareWarning = 0.5;     // share of sweeps showing the previous scan worth a warning
 constexpr int kStopGraceMs = 1000;         // ms: icam-host's SIGTERM-to-SIGKILL grace at the end
@@ -126,6 +130,17 @@ ReplayResult replay_through_wire(const CarmenLog& log, const ReplayOptions& o, c
   }
   args.push_back("--param");
   args.push_back("initial_yaw_deg=" + fmt(start->yaw_rad * kDegPerRad));
+  // A log on a nominal clock (keyframes, no usable stamps) slower than the board's 5 scans/s
+  // shows each keyframe on several sweeps in a row: that is what such a log is, not a frozen
+  // laser. The board still ignores every copy (scan health never uses one); it is told only
+  // how many in a row to expect before it calls the laser frozen.
+  const double copies_in_a_row = std::ceil(clock.period_s / kBoardScanPeriodS - kCopyEpsilon);
+  double frozen_scans_told = 0.0;  // 0: the board's own
+  if (clock.nominal && copies_in_a_row >= kBoardFrozenScans) {
+    frozen_scans_told = std::min(copies_in_a_row + 1.0, kMaxFrozenScans);
+    args.push_back("--param");
+    args.push_back("scan_health.frozen_scans=" + fmt(frozen_scans_told));
+  }
   if (w.beam_steps) {
     if (step_map.first_step < 0) throw std::invalid_argument("--beam-steps: no beam lands on a step of the " + w.model);
     for (const std::string& a : {"laser.start_step=" + std::to_string(step_map.first_step),
@@ -282,7 +297,9 @@ ReplayResult replay_through_wire(const CarmenLog& log, const ReplayOptions& o, c
     // A scan held on more than one sweep in a row is a frozen laser to the board (scan
     // health: two copies in a row are a fault): a log slower than 2.5 board scans a scan
     // (the Radish keyframes on their nominal 1 s) faults the laser for the whole run.
-    if (copies > 0 && served.size() > 0 && static_cast<double>(copies) / static_cast<double>(served.size()) > kCopyShareWarning)
+    if (frozen_scans_told > 0.0) j["board_frozen_scans"] = frozen_scans_told;  // copies in a row the board expects
+    if (frozen_scans_told == 0.0 && copies > 0 && served.size() > 0 &&
+        static_cast<double>(copies) / static_cast<double>(served.size()) > kCopyShareWarning)
       j["warning"] = "the board saw most sweeps as copies of the one before (log slower than its 5 scans/s): its laser "
                      "was frozen for much of the run; see rig/replay/README.md \"Missing\"";
     j["sweeps_served"] = served.size();

@@ -12,7 +12,7 @@ constexpr float kRadPerDeg = 3.14159265358979f / 180.0f;
 constexpr size_t kMaxNameChars = 48;
 constexpr float kMaxCount = 65535.0f;
 
-enum class Kind : uint8_t { kMetres, kDegrees, kCount, kFlag, kPrediction, kInitialYaw, kLaserStartStep, kLaserEndStep, kLaserCluster };
+enum class Kind : uint8_t { kMetres, kDegrees, kCount, kFlag, kPrediction, kInitialYaw, kLaserStartStep, kLaserEndStep, kLaserCluster, kFrozenScans };
 
 struct Entry {
   const char* name;
@@ -80,10 +80,15 @@ const Entry kEntries[] = {
     {"laser.start_step", Kind::kLaserStartStep, nullptr, nullptr, nullptr, nullptr},
     {"laser.end_step", Kind::kLaserEndStep, nullptr, nullptr, nullptr, nullptr},
     {"laser.cluster", Kind::kLaserCluster, nullptr, nullptr, nullptr, nullptr},
+    // Copies in a row that are a frozen laser (ScanHealthParams::frozen_scans): a replayed
+    // keyframe log at 1 scan/s repeats each keyframe on the board's 5 scans/s by nature.
+    {"scan_health.frozen_scans", Kind::kFrozenScans, nullptr, nullptr, nullptr, nullptr},
 };
 
 constexpr float kMaxStep = 9999.0f;   // four decimal digits on the wire
 constexpr float kMaxCluster = 99.0f;  // two
+constexpr float kMinFrozenScans = 1.0f;   // ScanHealthParams::frozen_scans's range
+constexpr float kMaxFrozenScans = 50.0f;
 
 }  // namespace
 
@@ -133,6 +138,10 @@ ParamError apply_param(const char* text, apps::SlamBoardParams* p) {
       if (!(v >= 1.0f && v <= kMaxCluster) || v != floorf(v)) return ParamError::kOutOfRange;
       p->laser.cluster = static_cast<uint8_t>(v);
       break;
+    case Kind::kFrozenScans:
+      if (!(v >= kMinFrozenScans && v <= kMaxFrozenScans) || v != floorf(v)) return ParamError::kOutOfRange;
+      p->scan_health.frozen_scans = static_cast<uint8_t>(v);
+      break;
   }
   return ParamError::kNone;
 }
@@ -143,7 +152,7 @@ const char* describe(ParamError e) {
     case ParamError::kNoEquals: return "expected NAME=VALUE";
     case ParamError::kUnknownName: return "unknown parameter name";
     case ParamError::kBadNumber: return "VALUE is not a finite number";
-    case ParamError::kOutOfRange: return "VALUE out of range (counts 0..65535, prediction and flags 0 or 1, laser steps 0..9999, cluster 1..99)";
+    case ParamError::kOutOfRange: return "VALUE out of range (counts 0..65535, prediction and flags 0 or 1, laser steps 0..9999, cluster 1..99, frozen scans 1..50)";
   }
   return "?";
 }

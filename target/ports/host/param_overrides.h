@@ -5,7 +5,8 @@
 // "heading.min_quality"); angles are given in degrees under a *_deg name
 // ("slam.min_incidence_deg"); "prediction" is 0 (zero motion) or 1 (constant velocity);
 // "heading.track_rotation" is 0 or 1; "initial_yaw_deg" is the board's known start heading; "laser.start_step", "laser.end_step",
-// "laser.cluster" the steps the board asks the laser for. No heap: a fixed table.
+// "laser.cluster" the steps the board asks the laser for; "scan_health.frozen_scans" the copies
+// in a row that are a frozen laser. No heap: a fixed table.
 #pragma once
 #include <stddef.h>
 
@@ -18,7 +19,7 @@ enum class ParamError : uint8_t {
   kNoEquals,      // not NAME=VALUE
   kUnknownName,
   kBadNumber,     // VALUE is not a finite number
-  kOutOfRange,    // a count outside 0..65535, a prediction or flag not 0 or 1, a step or cluster off the wire
+  kOutOfRange,    // a count outside 0..65535, a prediction or flag not 0 or 1, a step or cluster off the wire, frozen scans outside 1..50
 };
 
 // Applies "NAME=VALUE" to params. Leaves params unchanged on an error.

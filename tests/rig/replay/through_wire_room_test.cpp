@@ -82,5 +82,34 @@ TEST(ReplayThroughWireRoom, TheBoardSeesTheRoomItWasShown) {
   EXPECT_EQ(found, 3);
 }
 
+// A keyframe log (the Radish corrected logs): no usable clock, replayed on the nominal
+// 1 s a scan. The board's 5 scans/s show each keyframe on 5 sweeps; it must ignore the
+// copies without taking the laser for frozen (before: every pose after the first had quality
+// 0 and the map was never updated), and use each keyframe once.
+TEST(ReplayThroughWireRoom, AKeyframeLogIsNotAFrozenLaser) {
+  constexpr std::size_t kKeyframes = 12;
+  CarmenLog log = standing_in_a_room();
+  log.scans.resize(kKeyframes);
+  for (std::size_t k = 4; k < kKeyframes; ++k) log.scans[k].ipc_timestamp_s = 4.29497e9 + static_cast<double>(k);
+  WireOptions w;
+  w.icam_host = std::filesystem::path(ICAM_BINARY_DIR) / "target/ports/host/icam-host";
+  w.ports_dir = std::filesystem::path(ICAM_BINARY_DIR) / "replay_wire_keyframe_ports";
+  nlohmann::ordered_json report;
+  const ReplayResult r = replay_through_wire(log, real_log_options(), w, &report);
+  ASSERT_TRUE(r.started);
+  EXPECT_TRUE(r.nominal_clock);
+  EXPECT_EQ(report.value("board_frozen_scans", 0), 6);  // 5 sweeps a keyframe: 4 copies in a row, and 1 to spare
+  EXPECT_FALSE(report.contains("warning"));
+  EXPECT_GE(report.at("sweeps_showing_previous_scan").get<std::size_t>(), 3 * kKeyframes);  // the copies are there
+  EXPECT_EQ(report.at("logged_scans_never_shown"), 0);
+  EXPECT_EQ(r.estimates.size(), kKeyframes);  // each keyframe used once
+  EXPECT_EQ(report.at("poses_quality_zero"), 0);
+  EXPECT_GE(r.map_updates, kKeyframes - 1);
+  for (const ScanEstimate& e : r.estimates) {
+    EXPECT_NEAR(e.pose.x_m, 0.0, 0.02) << "scan " << e.scan;
+    EXPECT_NEAR(e.pose.y_m, 0.0, 0.02) << "scan " << e.scan;
+  }
+}
+
 }  // namespace
 }  // namespace rig::replay

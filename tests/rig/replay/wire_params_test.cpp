@@ -37,6 +37,8 @@ TEST(HostParams, SetsTheNamedFieldInItsUnits) {
   EXPECT_FALSE(p.heading.track_rotation);  // the UAV's default: its IMU predicts the turn
   EXPECT_EQ(apply_param("heading.track_rotation=1", &p), ParamError::kNone);
   EXPECT_TRUE(p.heading.track_rotation);
+  EXPECT_EQ(apply_param("scan_health.frozen_scans=6", &p), ParamError::kNone);
+  EXPECT_EQ(p.scan_health.frozen_scans, 6);
   EXPECT_EQ(apply_param("heading.rotation_search_deg=30", &p), ParamError::kNone);
   EXPECT_NEAR(p.heading.rotation_search_rad, M_PI / 6.0, 1e-6);
 }
@@ -54,6 +56,8 @@ TEST(HostParams, BadTextIsRefusedAndChangesNothing) {
   EXPECT_EQ(apply_param("slam.line_min_points=-1", &p), ParamError::kOutOfRange);
   EXPECT_EQ(apply_param("prediction=2", &p), ParamError::kOutOfRange);
   EXPECT_EQ(apply_param("heading.track_rotation=0.5", &p), ParamError::kOutOfRange);
+  EXPECT_EQ(apply_param("scan_health.frozen_scans=0", &p), ParamError::kOutOfRange);
+  EXPECT_EQ(apply_param("scan_health.frozen_scans=51", &p), ParamError::kOutOfRange);
   EXPECT_EQ(apply_param("laser.cluster=0", &p), ParamError::kOutOfRange);
   EXPECT_EQ(apply_param("laser.cluster=100", &p), ParamError::kOutOfRange);
   EXPECT_EQ(apply_param("laser.end_step=10000", &p), ParamError::kOutOfRange);
@@ -61,6 +65,7 @@ TEST(HostParams, BadTextIsRefusedAndChangesNothing) {
   EXPECT_EQ(p.slam.line_min_points, before.slam.line_min_points);
   EXPECT_EQ(p.slam.prediction, before.slam.prediction);
   EXPECT_EQ(p.heading.track_rotation, before.heading.track_rotation);
+  EXPECT_EQ(p.scan_health.frozen_scans, before.scan_health.frozen_scans);
   EXPECT_EQ(p.laser.cluster, before.laser.cluster);
   EXPECT_EQ(p.laser.end_step, before.laser.end_step);
 }
