@@ -295,8 +295,9 @@ ReplayResult replay_through_wire(const CarmenLog& log, const ReplayOptions& o, c
     j["scans_with_other_beam_count"] = other_beam_count;
     j["scans_in_range"] = end_scan - start->scan;
     // A scan held on more than one sweep in a row is a frozen laser to the board (scan
-    // health: two copies in a row are a fault): a log slower than 2.5 board scans a scan
-    // (the Radish keyframes on their nominal 1 s) faults the laser for the whole run.
+    // health: two copies in a row are a fault) unless it was told to expect them (a log on
+    // a nominal clock, above): otherwise a log slower than 2.5 board scans a scan faults the
+    // laser for most of the run.
     if (frozen_scans_told > 0.0) j["board_frozen_scans"] = frozen_scans_told;  // copies in a row the board expects
     if (frozen_scans_told == 0.0 && copies > 0 && served.size() > 0 &&
         static_cast<double>(copies) / static_cast<double>(served.size()) > kCopyShareWarning)

@@ -176,7 +176,11 @@ ScanTranslation ScanTranslationTracker::measure(const Scan& scan, float yaw_rad,
     for (uint8_t a = 0; a < 2; ++a) {
       AxisTranslation& t = *axes[a];
       if (t.valid) {
-        if (dt_s > 0.0f) velocity_mps_[a] = t.move_m / dt_s;
+        if (dt_s > 0.0f) {
+          // Bounded by the search's speed: the margin over a short dt is no speed.
+          const float v = t.move_m / dt_s, vmax = params_.max_speed_mps;
+          velocity_mps_[a] = v > vmax ? vmax : (v < -vmax ? -vmax : v);
+        }
         have_velocity_[a] = dt_s > 0.0f || have_velocity_[a];
         since_measured_s_[a] = 0.0f;
         continue;

@@ -68,9 +68,10 @@ struct ScanTranslationParams {
   float peak_ratio = 0.8f;
   // An axis without a measurement reports the velocity last measured on it times the time
   // since the previous scan for up to this long after that measurement [s], 0 .. 10 (0:
-  // never): a stretch of corridor with nothing across it is short (a few scans between door
+  // never; the velocity is bounded by max_speed_mps): a stretch of corridor with nothing
+  // across it is short (a few scans between door
   // frames) and the vehicle keeps moving through it; zero motion there loses the move. On
-  // ACES (no odometry) the relations spanning <= 2 s: 0.099 m without, 0.085 m with 2 s.
+  // ACES (no odometry) the relations spanning <= 2 s: 0.099 m without, 0.084 m with 2 s.
   float coast_s = 2.0f;
 };
 
