@@ -184,6 +184,26 @@ TEST(ScanTranslation, WithoutCoastingOrAfterResetAnUnmeasuredAxisStaysUnmeasured
   }
 }
 
+// Two scans 10 ms apart, 5 cm apart: within the search's margin, but no speed of the
+// vehicle's. The velocity coasted on is bounded by max_speed_mps.
+TEST(ScanTranslation, TheCoastedVelocityIsBoundedByTheMaximumSpeed) {
+  const World recesses = corridor_with_recesses();
+  const World plain = featureless_corridor();
+  std::mt19937 rng(29);
+  StandaloneScanTranslationTracker<> t;  // max_speed_mps 1, coast_s 2
+  SimScan a, b, c;
+  make_scan(recesses, 0.0, 0.0, 0.0, sick_8m(), rng, 0, a);
+  make_scan(recesses, 0.05, 0.0, 0.0, sick_8m(), rng, 10, b);
+  (void)t.measure(a.scan, 0.0f, 0);
+  const ScanTranslation m = t.measure(b.scan, 0.0f, 10);
+  ASSERT_TRUE(m.x.valid);
+  EXPECT_NEAR(m.x.move_m, 0.05, 0.02);  // 5 m/s over 10 ms
+  make_scan(plain, 0.3, 0.0, 0.0, sick_8m(), rng, 260, c);
+  const ScanTranslation k = t.measure(c.scan, 0.0f, 260);
+  ASSERT_TRUE(k.x.coasted);
+  EXPECT_NEAR(k.x.move_m, t.params().max_speed_mps * 0.25f, 1e-4);  // not 5 m/s x 0.25 s
+}
+
 // A wall seen at a grazing angle: its far points lie at fixed bearings, too far apart for
 // the neighbour test, so they count as isolated points for both axes and move with the
 // vehicle. collinear_ratio recognises them as the wall they are (they then face only y).
