@@ -51,6 +51,13 @@ struct ReplayOptions {
   // by the heading, is OrthoSlam::step's motion prior (MotionPrior).
   bool use_odometry = false;
   bool odometry_position_prior = true;  // false: the heading prior only (the earlier --odometry)
+  // The odometry's yaw change is a vehicle-motion prediction (HeadingEstimator's
+  // PredictionSource::kVehicleMotion, as the SLAM board declares the IMU's): a peak beyond
+  // the track window is a slanted wall, not the axes, until the drift bound and the
+  // confirmation allow it. false: kContinuity, a peak up to max_yaw_change_rad away is
+  // taken at once: on MIT CSAIL (walls at many angles) the heading then re-locked onto
+  // other wall families (rot error 15.5 deg, 4.59 m; with this 2.8 deg, 1.50 m).
+  bool odometry_heading_as_motion = true;
   // Without odometry the heading prediction is the previous heading plus a yaw rate learnt
   // from the scans' own headings (the rig-side stand-in for the UAV's gyro-free constant-rate
   // prediction): a wheeled robot turning on the spot at 40°/s moves 8° per scan, and scans in
@@ -133,6 +140,8 @@ struct ReplayResult {
   std::size_t beams_no_return = 0;  // at or beyond no_return_m, or below min_range_m
   std::size_t scan_odometry_x = 0;  // scans whose displacement along x the scans measured
   std::size_t scan_odometry_y = 0;
+  std::size_t scan_odometry_coasted_x = 0;  // of those, from the last measured velocity (coast_s)
+  std::size_t scan_odometry_coasted_y = 0;
   std::size_t scans_truncated = 0;  // more beams than the firmware's capacity (the rest dropped)
   // Loop closing (target/slam loop_closure.h): loops closed by the wide search, jumps onto
   // old lines spread back, map lines moved, times the keyframe chain was full and thinned.
@@ -153,9 +162,12 @@ void set_param(ReplayOptions& options, const std::string& name, double value);
 // The names set_param knows.
 std::vector<std::string> param_names();
 // Offline-only parameters, not passed to the board through the wire: the board has its own
-// map period and heading prediction (the vehicle's yaw), no learnt yaw rate, no measured
-// turn between scans (its firmware default keeps HeadingParams::track_rotation off) and no
-// scan odometry.
+// map period and heading prediction (the vehicle's yaw), no learnt yaw rate and no scan
+// odometry. The measured turn between scans is two switches: "track_rotation" is the
+// offline replay's (it stands down with odometry), "heading.track_rotation" the board's
+// (HeadingParams::track_rotation, off as on the UAV unless given: through the wire on ACES it
+// moved 1.241 -> 1.161 m but rot 5.33 -> 6.47 deg, rig/replay/README.md); offline it is
+// overridden by "track_rotation". The heading.rotation_* parameters reach both.
 bool replay_only_param(const std::string& name);
 
 // The options this replay uses on the real logs by default (README: how they were chosen).

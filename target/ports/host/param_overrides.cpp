@@ -12,8 +12,8 @@ constexpr float kRadPerDeg = 3.14159265358979f / 180.0f;
 constexpr size_t kMaxNameChars = 48;
 constexpr float kMaxCount = 65535.0f;
 
-enum class Kind : uint8_t { kMetres, kDegrees, kCount, kPrediction, kInitialYaw, kLaserStartStep, kLaserEndStep, kLaserCluster,
-                            kLoopClosing, kLoopBothSides, kLoopPersistUpdates };
+enum class Kind : uint8_t { kMetres, kDegrees, kCount, kFlag, kPrediction, kInitialYaw, kLaserStartStep, kLaserEndStep, kLaserCluster,
+                            kFrozenScans, kLoopClosing, kLoopBothSides, kLoopPersistUpdates };
 
 struct Entry {
   const char* name;
@@ -21,13 +21,15 @@ struct Entry {
   float slam::SlamParams::*slam_float;
   uint16_t slam::SlamParams::*slam_count;
   float heading::HeadingParams::*heading_float;
+  bool heading::HeadingParams::*heading_flag;  // kFlag: 0 or 1
 };
 
-constexpr Entry slam_f(const char* n, float slam::SlamParams::*f) { return {n, Kind::kMetres, f, nullptr, nullptr}; }
-constexpr Entry slam_deg(const char* n, float slam::SlamParams::*f) { return {n, Kind::kDegrees, f, nullptr, nullptr}; }
-constexpr Entry slam_n(const char* n, uint16_t slam::SlamParams::*f) { return {n, Kind::kCount, nullptr, f, nullptr}; }
-constexpr Entry head_f(const char* n, float heading::HeadingParams::*f) { return {n, Kind::kMetres, nullptr, nullptr, f}; }
-constexpr Entry head_deg(const char* n, float heading::HeadingParams::*f) { return {n, Kind::kDegrees, nullptr, nullptr, f}; }
+constexpr Entry slam_f(const char* n, float slam::SlamParams::*f) { return {n, Kind::kMetres, f, nullptr, nullptr, nullptr}; }
+constexpr Entry slam_deg(const char* n, float slam::SlamParams::*f) { return {n, Kind::kDegrees, f, nullptr, nullptr, nullptr}; }
+constexpr Entry slam_n(const char* n, uint16_t slam::SlamParams::*f) { return {n, Kind::kCount, nullptr, f, nullptr, nullptr}; }
+constexpr Entry head_f(const char* n, float heading::HeadingParams::*f) { return {n, Kind::kMetres, nullptr, nullptr, f, nullptr}; }
+constexpr Entry head_deg(const char* n, float heading::HeadingParams::*f) { return {n, Kind::kDegrees, nullptr, nullptr, f, nullptr}; }
+constexpr Entry head_flag(const char* n, bool heading::HeadingParams::*f) { return {n, Kind::kFlag, nullptr, nullptr, nullptr, f}; }
 
 using S = slam::SlamParams;
 using H = heading::HeadingParams;
@@ -67,10 +69,10 @@ const Entry kEntries[] = {
     slam_f("slam.loop_persist_tolerance_m", &S::loop_persist_tolerance_m),
     slam_f("slam.backcorrect_min_jump_m", &S::backcorrect_min_jump_m),
     // 0 or 1; a count 1..255.
-    {"slam.loop_closing", Kind::kLoopClosing, nullptr, nullptr, nullptr},
-    {"slam.loop_both_sides", Kind::kLoopBothSides, nullptr, nullptr, nullptr},
-    {"slam.loop_persist_updates", Kind::kLoopPersistUpdates, nullptr, nullptr, nullptr},
-    {"prediction", Kind::kPrediction, nullptr, nullptr, nullptr},
+    {"slam.loop_closing", Kind::kLoopClosing, nullptr, nullptr, nullptr, nullptr},
+    {"slam.loop_both_sides", Kind::kLoopBothSides, nullptr, nullptr, nullptr, nullptr},
+    {"slam.loop_persist_updates", Kind::kLoopPersistUpdates, nullptr, nullptr, nullptr, nullptr},
+    {"prediction", Kind::kPrediction, nullptr, nullptr, nullptr, nullptr},
     head_f("heading.fit_radius_m", &H::fit_radius_m),
     head_f("heading.surface_gap_m", &H::surface_gap_m),
     head_f("heading.fit_min_linearity", &H::fit_min_linearity),
@@ -80,17 +82,28 @@ const Entry kEntries[] = {
     head_deg("heading.track_window_deg", &H::track_window_rad),
     head_deg("heading.refine_half_width_deg", &H::refine_half_width_rad),
     head_deg("heading.run_max_deviation_deg", &H::run_max_deviation_rad),
-    {"initial_yaw_deg", Kind::kInitialYaw, nullptr, nullptr, nullptr},
+    // The turn between scans from their own surface directions (scan_rotation.h): off on the
+    // UAV (its IMU's yaw change is the prediction), on for the real-log replay's board.
+    head_flag("heading.track_rotation", &H::track_rotation),
+    head_deg("heading.rotation_search_deg", &H::rotation_search_rad),
+    head_f("heading.rotation_min_weight", &H::rotation_min_weight),
+    head_f("heading.rotation_min_quality", &H::rotation_min_quality),
+    {"initial_yaw_deg", Kind::kInitialYaw, nullptr, nullptr, nullptr, nullptr},
     // The steps the board asks the laser for (scip_client_params.h); the client checks them
     // against the sensor's PP at connection (a range beyond its capacity fails there).
-    {"laser.start_step", Kind::kLaserStartStep, nullptr, nullptr, nullptr},
-    {"laser.end_step", Kind::kLaserEndStep, nullptr, nullptr, nullptr},
-    {"laser.cluster", Kind::kLaserCluster, nullptr, nullptr, nullptr},
+    {"laser.start_step", Kind::kLaserStartStep, nullptr, nullptr, nullptr, nullptr},
+    {"laser.end_step", Kind::kLaserEndStep, nullptr, nullptr, nullptr, nullptr},
+    {"laser.cluster", Kind::kLaserCluster, nullptr, nullptr, nullptr, nullptr},
+    // Copies in a row that are a frozen laser (ScanHealthParams::frozen_scans): a replayed
+    // keyframe log at 1 scan/s repeats each keyframe on the board's 5 scans/s by nature.
+    {"scan_health.frozen_scans", Kind::kFrozenScans, nullptr, nullptr, nullptr, nullptr},
 };
 
 constexpr float kMaxStep = 9999.0f;   // four decimal digits on the wire
 constexpr float kMaxCluster = 99.0f;  // two
 constexpr float kMaxPersistUpdates = 255.0f;  // a uint8_t
+constexpr float kMinFrozenScans = 1.0f;   // ScanHealthParams::frozen_scans's range
+constexpr float kMaxFrozenScans = 50.0f;
 
 }  // namespace
 
@@ -120,6 +133,10 @@ ParamError apply_param(const char* text, apps::SlamBoardParams* p) {
       if (!(v >= 0.0f && v <= kMaxCount) || v != floorf(v)) return ParamError::kOutOfRange;
       p->slam.*(e->slam_count) = static_cast<uint16_t>(v);
       break;
+    case Kind::kFlag:
+      if (v != 0.0f && v != 1.0f) return ParamError::kOutOfRange;
+      p->heading.*(e->heading_flag) = v != 0.0f;
+      break;
     case Kind::kPrediction:
       if (v != 0.0f && v != 1.0f) return ParamError::kOutOfRange;
       p->slam.prediction = v == 0.0f ? slam::Prediction::kZeroMotion : slam::Prediction::kConstantVelocity;
@@ -145,6 +162,10 @@ ParamError apply_param(const char* text, apps::SlamBoardParams* p) {
       if (!(v >= 1.0f && v <= kMaxCluster) || v != floorf(v)) return ParamError::kOutOfRange;
       p->laser.cluster = static_cast<uint8_t>(v);
       break;
+    case Kind::kFrozenScans:
+      if (!(v >= kMinFrozenScans && v <= kMaxFrozenScans) || v != floorf(v)) return ParamError::kOutOfRange;
+      p->scan_health.frozen_scans = static_cast<uint8_t>(v);
+      break;
   }
   return ParamError::kNone;
 }
@@ -155,7 +176,7 @@ const char* describe(ParamError e) {
     case ParamError::kNoEquals: return "expected NAME=VALUE";
     case ParamError::kUnknownName: return "unknown parameter name";
     case ParamError::kBadNumber: return "VALUE is not a finite number";
-    case ParamError::kOutOfRange: return "VALUE out of range (counts 0..65535, prediction and flags 0 or 1, loop_persist_updates 1..255, laser steps 0..9999, cluster 1..99)";
+    case ParamError::kOutOfRange: return "VALUE out of range (counts 0..65535, prediction and flags 0 or 1, loop_persist_updates 1..255, laser steps 0..9999, cluster 1..99, frozen scans 1..50)";
   }
   return "?";
 }
