@@ -26,11 +26,12 @@ const std::string kDir = std::string(ICAM_SHARED_DIR) + "/datasets/kuemmerle2009
 constexpr double kAcesTransMax_m = 0.35;  // measured 0.320 (0.502 without coasting, 1.157 before scan odometry)
 constexpr double kAcesMedianMax_m = 0.060;  // measured 0.050 (0.054, 0.234)
 constexpr double kAcesRotMax_deg = 1.5;  // measured 1.37 (3.70)
-// Loop closing on (`--param slam.loop_closing=1 --param slam.loop_search_m=8`, off by
-// default): the corrected keyframe trajectory (the benchmark's convention) and the poses as
-// estimated at the time.
-constexpr double kAcesLoopCorrectedMax_m = 0.50;  // measured 0.454
-constexpr double kAcesLoopOnlineMax_m = 0.58;     // measured 0.532
+// Loop closing on (`--param slam.loop_closing=1`, its firmware defaults, off by default): the
+// corrected keyframe trajectory (the benchmark's convention) and the poses as estimated at the
+// time. Since scan odometry coasts (0.320 m off) it closes 2 loops here and is worse than off;
+// with `slam.loop_search_m=8` it closes none (0.264 m). Guarded so it stays measured.
+constexpr double kAcesLoopCorrectedMax_m = 0.45;  // measured 0.416 (0.454 at 8 m before coasting)
+constexpr double kAcesLoopOnlineMax_m = 0.48;     // measured 0.449
 constexpr double kCsailTransMax_m = 2.3;  // measured 2.103 (1.993 without coasting, 2.532)
 constexpr double kCsailMedianMax_m = 0.045;  // measured 0.036 (0.037, 0.191)
 constexpr double kCsailRotMax_deg = 9.0;  // measured 8.27 (16.62)
@@ -73,7 +74,6 @@ TEST(ReplayAces, WithLoopClosingTheCorrectedTrajectoryStaysAtOrBelowTheMeasuredE
   ReplayOptions o = real_log_options();
   EXPECT_FALSE(o.slam.loop_closing);  // off by default (README, "Loop closing")
   set_param(o, "slam.loop_closing", 1);
-  set_param(o, "slam.loop_search_m", 8);
   const ReplayRun run = run_replay(kDir + "aces.from-bag.clf.gz", kDir + "aces.relations", o, false);
   ASSERT_TRUE(run.result.corrected);
   ASSERT_TRUE(run.score && run.score_online);
