@@ -33,6 +33,12 @@ ParamIssue check(const WallSensingParams& p) {
   ICAM_RETURN_IF_BAD(check_range(p.opening_bin_m, 0.02f, 0.5f, "walls.opening_bin_m"));
   ICAM_RETURN_IF_BAD(check_range(p.opening_min_width_m, 1.0f, 10.0f, "walls.opening_min_width_m"));
   ICAM_RETURN_IF_BAD(check_range(p.opening_min_seen_free, 0.0f, 1.0f, "walls.opening_min_seen_free"));
+  ICAM_RETURN_IF_BAD(check_range(p.opening_edge_fit_m, 0.2f, 3.0f, "walls.opening_edge_fit_m"));
+  ICAM_RETURN_IF_BAD(
+      check_range(as_float(p.opening_edge_min_points), 2.0f, 200.0f, "walls.opening_edge_min_points"));
+  ICAM_RETURN_IF_BAD(check_range(p.opening_check_m, 0.1f, 5.0f, "walls.opening_check_m"));
+  ICAM_RETURN_IF_BAD(check_range(p.opening_continuation_tol_m, 0.02f, 1.0f, "walls.opening_continuation_tol_m"));
+  ICAM_RETURN_IF_BAD(check_range(p.opening_max_continuation, 0.0f, 1.0f, "walls.opening_max_continuation"));
   if (p.opening_min_width_m > p.opening_to_m - p.opening_from_m) {
     return {ParamError::kInconsistent, "walls.opening_min_width_m"};  // could never be seen
   }

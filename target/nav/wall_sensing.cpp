@@ -96,13 +96,66 @@ void WallSensor::find_opening(const ScanPoint* points, size_t count, float c, fl
     const float length = static_cast<float>(run) * bin;
     const float free_fraction = run > 0 ? static_cast<float>(seen_free) / static_cast<float>(run) : 0.0f;
     if (run > 0 && length >= params_.opening_min_width_m && free_fraction >= params_.opening_min_seen_free) {
-      out->opening_left = true;
-      out->opening_start_m = params_.opening_from_m + static_cast<float>(run_start) * bin;
-      out->opening_length_m = length;
-      return;
+      const float edge_x = params_.opening_from_m + static_cast<float>(run_start) * bin;
+      if (run_start > 0 && wall_continues(points, count, c, sn, edge_x)) {
+        ++receding_walls_;  // the wall recedes smoothly past the depth: look further ahead
+      } else {
+        out->opening_left = true;
+        out->opening_start_m = edge_x;
+        out->opening_length_m = length;
+        return;
+      }
     }
     run = 0;
   }
+}
+
+bool WallSensor::wall_continues(const ScanPoint* points, size_t count, float c, float sn, float edge_x_m) const {
+  // The line of the wall before the edge: the principal axis of its strip returns (a total
+  // least-squares fit: the wall may run at any angle). Sums about a reference point, the
+  // edge, keep the float sums well conditioned.
+  const float fit_from = edge_x_m - params_.opening_edge_fit_m;
+  float sx = 0.0f, sy = 0.0f, sxx = 0.0f, syy = 0.0f, sxy = 0.0f;
+  uint32_t n = 0;
+  for (size_t i = 0; i < count; ++i) {
+    if (!finite(points[i])) continue;
+    const Rotated r = rotate(points[i], c, sn);
+    if (r.y <= params_.min_range_m || r.y > params_.opening_depth_m) continue;
+    if (r.x < fit_from || r.x >= edge_x_m) continue;
+    const float dx = r.x - edge_x_m;
+    sx += dx;
+    sy += r.y;
+    sxx += dx * dx;
+    syy += r.y * r.y;
+    sxy += dx * r.y;
+    ++n;
+  }
+  if (n < params_.opening_edge_min_points) return false;
+  const float inv_n = 1.0f / static_cast<float>(n);
+  const float mx = sx * inv_n;
+  const float my = sy * inv_n;
+  const float cxx = sxx * inv_n - mx * mx;
+  const float cyy = syy * inv_n - my * my;
+  const float cxy = sxy * inv_n - mx * my;
+  const float angle = 0.5f * atan2f(2.0f * cxy, cxx - cyy);
+  const float ux = cosf(angle);
+  const float uy = sinf(angle);
+  // The returns beyond the depth whose rays cross the stretch's first part.
+  const float check_to = edge_x_m + params_.opening_check_m;
+  uint32_t tested = 0;
+  uint32_t on_line = 0;
+  for (size_t i = 0; i < count; ++i) {
+    if (!finite(points[i])) continue;
+    const Rotated r = rotate(points[i], c, sn);
+    if (r.y <= params_.opening_depth_m) continue;
+    const float x_cross = r.x * params_.opening_depth_m / r.y;
+    if (x_cross < edge_x_m || x_cross >= check_to) continue;
+    ++tested;
+    const float off = (r.x - edge_x_m - mx) * uy - (r.y - my) * ux;
+    if (fabsf(off) <= params_.opening_continuation_tol_m) ++on_line;
+  }
+  if (tested == 0) return false;  // nothing seen past the edge: no evidence either way
+  return static_cast<float>(on_line) > params_.opening_max_continuation * static_cast<float>(tested);
 }
 
 float WallSensor::side_distance(size_t n) {

@@ -13,6 +13,8 @@
 // its bins are crossed by rays that returned from beyond the depth (the far walls seen through
 // a real opening). Without that second condition a patch of wall that returns nothing (dark
 // paint, a dropout: the UTM-30LX reports no echo) would read as an opening to turn into.
+// Third, the wall must end at the stretch's near edge: a wall slanted away from the flight
+// direction also leaves the strip, but its returns past the edge continue its line.
 #pragma once
 #include <stddef.h>
 #include <stdint.h>
@@ -52,6 +54,25 @@ struct WallSensingParams {
   float opening_min_width_m = 2.5f;   // range [1, 10]: the paper's corridors are >= 4 m wide
   float opening_min_seen_free = 0.3f; // range [0, 1]: fraction of the stretch's bins crossed by
                                       //   rays from beyond the depth; 0 accepts no-echo stretches
+  // The near edge must be where the wall ENDS. A wall slanted away from the flight direction
+  // (the hall's 25° wall) passes the depth smoothly: its returns beyond the depth lie on the
+  // line of its returns before the stretch. A doorway or an open corner has the wall's points
+  // stop there; the rays just past the edge land on something else (a room, the far walls).
+  // So the strip's returns within opening_edge_fit_m before the stretch are fitted as a line,
+  // and the returns beyond the depth whose rays cross the first opening_check_m of the
+  // stretch are tested against it: when more than opening_max_continuation of them lie within
+  // opening_continuation_tol_m of the line, the stretch is the wall receding, not an opening.
+  // Without enough points for either (the edge behind the window, nothing seen past it), the
+  // stretch is judged as before.
+  float opening_edge_fit_m = 1.0f;          // range [0.2, 3]: wall length fitted before the edge
+  uint16_t opening_edge_min_points = 5;     // range [2, 200]: fewer → no line, no test
+  float opening_check_m = 1.0f;             // range [0.1, 5]: the stretch's first part tested
+  float opening_continuation_tol_m = 0.15f; // range [0.02, 1]: several times the range noise
+                                            //   (UTM-30LX ±30 mm, URG-04LX ±1 % of range) plus
+                                            //   the line's error extrapolated ~2 m; well below
+                                            //   depth − wall distance (a straight wall's returns
+                                            //   past the depth are never on its line)
+  float opening_max_continuation = 0.5f;    // range [0, 1]: 1 disables the test
 };
 
 struct WallReport {
@@ -84,6 +105,9 @@ class WallSensor {
   }
 
   uint32_t thinned_sectors() const { return thinned_sectors_; }
+  // Free stretches long and seen free enough that were rejected because the returns past
+  // their edge continue the wall before it (a receding slanted wall, not an opening).
+  uint32_t receding_walls() const { return receding_walls_; }
   uint32_t rejected_points() const { return rejected_points_; }
   const WallSensingParams& params() const { return params_; }
 
@@ -95,11 +119,15 @@ class WallSensor {
   // Gathers one coordinate of the sector's points into scratch_; returns how many.
   size_t gather(Sector s, const ScanPoint* points, size_t count, float c, float sn);
   void find_opening(const ScanPoint* points, size_t count, float c, float sn, WallReport* out);
+  // True when the returns past the edge at edge_x_m continue the wall before it (see the
+  // table's opening_edge_* parameters).
+  bool wall_continues(const ScanPoint* points, size_t count, float c, float sn, float edge_x_m) const;
 
   WallSensingParams params_;
   float scratch_[kSectorCapacity] = {};
   uint8_t bins_[kMaxOpeningBins] = {};  // kBinUnknown, or a mask of kBinWall / kBinSeenFree
   uint32_t thinned_sectors_ = 0;
+  uint32_t receding_walls_ = 0;
   uint32_t rejected_points_ = 0;
 };
 

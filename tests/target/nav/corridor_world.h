@@ -49,6 +49,15 @@ struct ScanModel {
   double noise_m = 0.0;  // range noise, standard deviation
 };
 
+// The URG-04LX (the hall's laser): 240° in 682 steps of 360°/1024, 5.6 m.
+inline ScanModel urg04lx() {
+  ScanModel sm;
+  sm.rays = 682;
+  sm.fov_rad = (sm.rays - 1) * 2.0 * M_PI / 1024.0;
+  sm.max_range_m = 5.6;
+  return sm;
+}
+
 // Body-frame points seen from pose (x, y, yaw). Rays without a return give no point.
 inline std::vector<nav::ScanPoint> scan(const World& w, double x, double y, double yaw, const ScanModel& sm = {},
                                         std::mt19937* rng = nullptr) {

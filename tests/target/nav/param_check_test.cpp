@@ -45,6 +45,26 @@ TEST(NavParamCheck, BadValuesAreNamed) {
   issue = check(w);
   EXPECT_EQ(issue.error, ParamError::kInconsistent);
   EXPECT_EQ(std::string(issue.field), "walls.opening_min_width_m");
+
+  // The receding-wall test's table: each field range-checked and named.
+  w = WallSensingParams{};
+  w.opening_continuation_tol_m = 2.0f;  // would take the far walls of a real opening as the wall
+  issue = check(w);
+  EXPECT_EQ(issue.error, ParamError::kOutOfRange);
+  EXPECT_EQ(std::string(issue.field), "walls.opening_continuation_tol_m");
+  w = WallSensingParams{};
+  w.opening_max_continuation = 1.5f;
+  EXPECT_EQ(std::string(check(w).field), "walls.opening_max_continuation");
+  w = WallSensingParams{};
+  w.opening_edge_min_points = 1;  // one point makes no line
+  EXPECT_EQ(std::string(check(w).field), "walls.opening_edge_min_points");
+  w = WallSensingParams{};
+  w.opening_edge_fit_m = NAN;
+  EXPECT_EQ(check(w).error, ParamError::kNotFinite);
+  EXPECT_EQ(std::string(check(w).field), "walls.opening_edge_fit_m");
+  w = WallSensingParams{};
+  w.opening_check_m = 0.0f;
+  EXPECT_EQ(std::string(check(w).field), "walls.opening_check_m");
 }
 
 }  // namespace

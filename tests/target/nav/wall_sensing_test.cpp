@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <vector>
 
 #include "tests/target/nav/corridor_world.h"
 
@@ -160,6 +162,165 @@ TEST(WallSensing, AWallPatchWithoutEchoIsNotAnOpening) {
   p.opening_min_seen_free = 0.0f;
   WallSensor permissive(p);
   EXPECT_TRUE(permissive.sense(kept.data(), kept.size()).opening_left) << "what the check is there for";
+}
+
+// --- The receding slanted wall (the hall's 25° wall) against real openings ---------------
+// A wall slanted away from the flight direction leaves the depth strip ahead smoothly, so a
+// free stretch opens in front of the vehicle with rays from beyond the depth crossing it (the
+// wall itself, farther on): without the edge test it reads as an opening. The lasers: the
+// UTM-30LX (30 m) and the URG-04LX (5.6 m), each with its range noise.
+struct Laser {
+  const char* name;
+  ScanModel model;
+  double noise_m;
+};
+std::vector<Laser> lasers() {
+  ScanModel utm;
+  return {{"utm-30lx", utm, 0.015}, {"urg-04lx", urg04lx(), 0.02}};
+}
+
+// A wall at angle_deg to the flight direction, receding to the left, perpendicular_m from the
+// vehicle at the origin, from 3 m behind to 12 m ahead; the right wall 2.5 m away.
+World receding_wall(double angle_deg, double perpendicular_m) {
+  const double a = angle_deg * M_PI / 180.0;
+  const double y0 = perpendicular_m / std::cos(a);  // where it crosses abeam
+  World w;
+  w.walls.push_back({-3, y0 - 3 * std::tan(a), 12, y0 + 12 * std::tan(a)});
+  w.walls.push_back({-3, -2.5, 12, -2.5});
+  return w;
+}
+
+std::vector<nav::ScanPoint> noisy_scan(const World& w, const Laser& l, unsigned seed) {
+  std::mt19937 rng(seed);
+  ScanModel sm = l.model;
+  sm.noise_m = l.noise_m;
+  return scan(w, 0, 0, 0, sm, &rng);
+}
+
+TEST(WallSensing, ARecedingSlantedWallIsNotAnOpening) {
+  nav::WallSensingParams off;
+  off.opening_max_continuation = 1.0f;  // the edge test disabled: what main did before
+  int phantoms_without_the_test = 0;
+  for (const Laser& l : lasers()) {
+    for (double angle : {25.0, 45.0}) {
+      for (double d : {1.8, 2.0, 2.2}) {
+        for (unsigned seed = 1; seed <= 5; ++seed) {
+          const auto pts = noisy_scan(receding_wall(angle, d), l, seed);
+          WallSensor s;
+          const auto r = s.sense(pts.data(), pts.size());
+          EXPECT_FALSE(r.opening_left) << l.name << " " << angle << "° at " << d << " m, seed " << seed
+                                       << ": opening at " << r.opening_start_m;
+          WallSensor plain(off);
+          if (plain.sense(pts.data(), pts.size()).opening_left) {
+            ++phantoms_without_the_test;
+            EXPECT_GE(s.receding_walls(), 1u) << "the rejection is counted";
+          }
+        }
+      }
+    }
+  }
+  std::printf("[figures] receding walls 25°/45° at 1.8-2.2 m, 2 lasers, 5 seeds: %d of 60 scans read as an"
+              " opening without the edge test, 0 with it\n",
+              phantoms_without_the_test);
+  // The cases are the ones that fired: 25° from 2.2 m and 45° from 1.8 m on (UTM) or 2.0 m on
+  // (URG); the count is their number, seed for seed.
+  EXPECT_GE(phantoms_without_the_test, 30);
+}
+
+// The same wall slanted a few degrees off the corridor frame (the vehicle's yaw error, which
+// the SLAM board removes with rotate_rad) is still one wall.
+TEST(WallSensing, ARecedingWallSeenWithAYawErrorIsNotAnOpening) {
+  for (const Laser& l : lasers()) {
+    const auto pts = noisy_scan(receding_wall(25.0, 2.2), l, 7);
+    WallSensor s;
+    for (float yaw_err : {-0.05f, 0.05f}) EXPECT_FALSE(s.sense(pts.data(), pts.size(), yaw_err).opening_left) << l.name;
+  }
+}
+
+// A doorway 4 m wide in a straight wall with a room behind it: the wall's points stop at the
+// jamb and the rays past it land in the room. Still an opening, its edge where it was, and the
+// answer is the one without the edge test for every case. The URG-04LX sees through only from
+// near the edge into a shallow room (beyond, the back wall is past 5.6 m and the stretch is not
+// seen free; unchanged by the edge test), so its cases are those.
+World doorway(double edge_x, double width, double room_depth) {
+  World w;
+  w.walls.push_back({-20, 1.75, edge_x, 1.75});
+  w.walls.push_back({edge_x, 1.75, edge_x, 1.75 + room_depth});
+  w.walls.push_back({edge_x, 1.75 + room_depth, edge_x + width, 1.75 + room_depth});
+  w.walls.push_back({edge_x + width, 1.75 + room_depth, edge_x + width, 1.75});
+  w.walls.push_back({edge_x + width, 1.75, 40, 1.75});
+  w.walls.push_back({-20, -2.25, 40, -2.25});
+  return w;
+}
+
+TEST(WallSensing, ADoorwayInAStraightWallIsStillAnOpening) {
+  struct Case {
+    size_t laser;
+    double edge_m, room_m;
+  };
+  const std::vector<Case> cases = {{0, 0.5, 3.0}, {0, 1.0, 3.0}, {0, 0.5, 5.0}, {0, 1.0, 5.0},
+                                   {1, 0.0, 2.5}, {1, 0.5, 2.5}, {1, 0.0, 3.0}, {1, 0.0, 3.5}};
+  nav::WallSensingParams off;
+  off.opening_max_continuation = 1.0f;
+  for (const Case& c : cases) {
+    const Laser l = lasers()[c.laser];
+    for (unsigned seed = 1; seed <= 3; ++seed) {
+      const auto pts = noisy_scan(doorway(c.edge_m, 4.0, c.room_m), l, seed);
+      WallSensor s;
+      const auto r = s.sense(pts.data(), pts.size());
+      WallSensor plain(off);
+      const auto p = plain.sense(pts.data(), pts.size());
+      EXPECT_TRUE(r.opening_left) << l.name << " edge " << c.edge_m << " room " << c.room_m << " seed " << seed;
+      EXPECT_EQ(r.opening_left, p.opening_left);
+      EXPECT_NEAR(r.opening_start_m, c.edge_m, 0.15) << l.name;
+      EXPECT_EQ(s.receding_walls(), 0u) << l.name;
+    }
+  }
+}
+
+// The left wall turns away 90° (the corner of the block the exp1 ring goes round): its points
+// stop at the corner, the next rays land on the far walls of the crossing corridor. An opening,
+// as before: the follower turns left there.
+TEST(WallSensing, AnOpenCornerIsStillAnOpening) {
+  for (double corner_x : {0.5, 1.0}) {
+    World w;
+    w.walls.push_back({-20, 1.75, corner_x, 1.75});
+    w.walls.push_back({corner_x, 1.75, corner_x, 20});        // the block's side, edge-on
+    w.walls.push_back({corner_x + 4, 5.75, corner_x + 4, 20});  // the crossing corridor's far wall
+    w.walls.push_back({corner_x + 4, 5.75, 40, 5.75});
+    w.walls.push_back({-20, -2.25, corner_x + 4, -2.25});
+    const auto pts = noisy_scan(w, lasers()[0], 2);
+    WallSensor s;
+    const auto r = s.sense(pts.data(), pts.size());
+    ASSERT_TRUE(r.opening_left) << corner_x;
+    EXPECT_NEAR(r.opening_start_m, corner_x, 0.15);
+    EXPECT_EQ(s.receding_walls(), 0u);
+  }
+}
+
+// A doorway 3 m wide in the 25° wall, a room 3 m deep behind it, its edge 0.5 m ahead: the
+// rays just past the edge land in the room, off the wall's line, so it can be told from the
+// wall receding; the wall's resumed part beyond the door does not hide it.
+TEST(WallSensing, ADoorwayInASlantedWallIsAnOpening) {
+  const double a = 25.0 * M_PI / 180.0;
+  const double y0 = 1.75;
+  const double e = 0.5, width = 3.0, room = 3.0;
+  const double ux = std::cos(a), uy = std::sin(a), nx = -uy, ny = ux;  // along the wall, into the room
+  const double x0 = e, yd0 = y0 + e * std::tan(a), x1 = x0 + width * ux, yd1 = yd0 + width * uy;
+  World w;
+  w.walls.push_back({-3, y0 - 3 * std::tan(a), x0, yd0});
+  w.walls.push_back({x1, yd1, 12, y0 + 12 * std::tan(a)});
+  w.walls.push_back({x0, yd0, x0 + room * nx, yd0 + room * ny});
+  w.walls.push_back({x1, yd1, x1 + room * nx, yd1 + room * ny});
+  w.walls.push_back({x0 + room * nx, yd0 + room * ny, x1 + room * nx, yd1 + room * ny});
+  w.walls.push_back({-3, -2.5, 12, -2.5});
+  for (const Laser& l : lasers()) {
+    const auto pts = noisy_scan(w, l, 4);
+    WallSensor s;
+    const auto r = s.sense(pts.data(), pts.size());
+    ASSERT_TRUE(r.opening_left) << l.name;
+    EXPECT_NEAR(r.opening_start_m, e, 0.2) << l.name;
+  }
 }
 
 // More points in a sector than it keeps: thinned evenly, counted, and still right.
