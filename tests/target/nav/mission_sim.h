@@ -108,6 +108,10 @@ class MissionSim {
     t_s_ += kDt;
   }
 
+  // The SLAM board's wall sensing table (default: the firmware's).
+  void set_wall_sensing(const nav::WallSensingParams& p) { sensor_ = nav::WallSensor(p); }
+  const nav::WallSensor& wall_sensor() const { return sensor_; }
+
   const std::vector<PeriodRecord>& records() const { return records_; }
   Ar100bTestModel& model() { return model_; }
   const nav::WallFollower& follower() const { return autopilot_.follower(); }

@@ -220,6 +220,67 @@ TEST(WallFollowing, FliesPastANarrowDoor) {
   EXPECT_LE(max_dev_near_door, 0.1);
 }
 
+// The hall's 25° wall (fixtures/worlds/hall.yaml): after a corner the left wall runs away from
+// the flight axis at 25°, seen with the URG-04LX (5.6 m) and its noise. The follower follows
+// it (its line shifts out with the left distance) about 2.37 m across the axis, 2.15 m from
+// the wall, as the hall's seed 7 flew at 2.0 m. The wall leaves the opening strip ahead
+// smoothly, which without the edge test reads as an opening (the hall turned left into the 25°
+// wall there: a 75 s hover once, a collision on seed 7); with it the follower keeps following
+// until the end wall stops it.
+World receding_25() {
+  const double t = std::tan(25.0 * M_PI / 180.0);
+  World w;
+  w.walls.push_back({-5, 1.5, 0, 1.5});
+  w.walls.push_back({0, 1.5, 16, 1.5 + 16 * t});
+  w.walls.push_back({-5, -2.5, 16, -2.5});
+  w.walls.push_back({16, -2.5, 16, 1.5 + 16 * t});
+  w.walls.push_back({-5, -2.5, -5, 1.5});
+  return w;
+}
+
+struct RecedingFlight {
+  int left_turn_periods = 0;
+  bool stopped_at_end_wall = false;
+  double x_m = 0;  // where the flight ended
+  uint32_t rejected = 0;
+};
+RecedingFlight fly_along_receding_wall(const nav::WallSensingParams& walls) {
+  MissionSim sim(receding_25(), -3, -0.25, 0);
+  sim.scan_model = urg04lx();
+  sim.scan_model.noise_m = 0.02;
+  sim.set_wall_sensing(walls);
+  RecedingFlight f;
+  while (sim.t_s() < 90) {
+    sim.period();
+    const auto& p = sim.records().back();
+    f.x_m = p.truth.x_m;
+    if (p.out.phase == MissionPhase::kTurnLeftIntoOpening) ++f.left_turn_periods;
+    if (p.out.phase == MissionPhase::kTurnRightOnSpot) {
+      f.stopped_at_end_wall = true;
+      break;
+    }
+  }
+  f.rejected = sim.wall_sensor().receding_walls();
+  return f;
+}
+
+TEST(WallFollowing, FollowsARecedingWallWithoutTurningIntoIt) {
+  const RecedingFlight with_test = fly_along_receding_wall({});
+  nav::WallSensingParams off;
+  off.opening_max_continuation = 1.0f;
+  const RecedingFlight without_test = fly_along_receding_wall(off);
+  std::printf("[figures] 25° receding wall, URG-04LX: without the edge test %d periods in a left turn (ended at"
+              " x = %.1f m); with it %d, stopped at the end wall at x = %.1f m (%u scans rejected as a"
+              " receding wall)\n",
+              without_test.left_turn_periods, without_test.x_m, with_test.left_turn_periods, with_test.x_m,
+              with_test.rejected);
+  EXPECT_EQ(with_test.left_turn_periods, 0);
+  EXPECT_TRUE(with_test.stopped_at_end_wall);
+  EXPECT_GT(with_test.x_m, 12.0);
+  EXPECT_GT(with_test.rejected, 0u);
+  EXPECT_GT(without_test.left_turn_periods, 0) << "the geometry reproduces the phantom";
+}
+
 // The paper's second experiment (figure 10): a corridor with a corridor diverging to the left
 // that ends in a room. Left-wall following must go up the side corridor, round the room and
 // back down, and then continue along the main corridor.
