@@ -44,14 +44,14 @@ endforeach()
 # hall with the URG-04LX (5.6 m) completes without collision and meets its heading criterion
 # (the 25° wall is learned beside the axes and measures the heading where it alone is in view),
 # and flies the whole loop since the period's mean attitude and the matched pose window
-# (target/control), but it fails its map criteria (seed 5: mean error 0.37 m, precision
-# 0.29, recall 0.24; seeds 1-4: mean 0.12-0.27 m, precision 0.29-0.66): the position along the axis no wall within 5.6 m measures is dead
-# reckoning from the attitude, whose floor with the rig's 3 mrad attitude noise is ~0.2 m per
-# minute of flight (attitude_mean_test), and the walls first seen after those stretches (the
-# 11.8 m of the 25° wall above all, where both axes are dead-reckoned) are mapped that far off.
-# Loop closing with back-correction (target/slam/loop_closure.h, off by default) finds nothing
-# to close against there. It joins this list when it passes, rather than sit here failing
-# every CI run.
+# (target/control), but it fails its map criteria (seed 5: mean error 0.37 m, precision 0.29,
+# recall 0.24; seeds 1-4: mean 0.12-0.27 m, precision 0.29-0.66): the position along the axis no
+# wall within 5.6 m measures is dead reckoning from the attitude, whose floor with the rig's 3
+# mrad attitude noise is ~0.2 m per minute of flight (attitude_mean_test), and the walls first
+# seen after those stretches (the 11.8 m of the 25° wall above all, where both axes are dead-
+# reckoned) are mapped that far off. Loop closing with back-correction
+# (target/slam/loop_closure.h, off by default) finds nothing to close against there. It joins
+# this list when it passes, rather than sit here failing every CI run.
 
 # The README's demo command as written (scripts/demo), on this build: it must fly exp1 and pass.
 add_test(NAME mission.readme_demo
