@@ -185,8 +185,9 @@ struct SlamParams {
 
   // --- 8. loop closing and back-correction (loop_closure.h, keyframes.h) ---
   // Off: no keyframes, no loop search, no back-correction (the paper's SLAM). Off on the
-  // board for now: measured only on the synthetic loops and ACES (rig/replay turns it on
-  // for the real logs, real_log_options), not yet re-flown on the missions.
+  // board and in rig/replay's real_log_options for now: on ACES it is chaotic in its
+  // parameters and, at these defaults, worse than off (rig/replay/README.md "Loop closing");
+  // `--param slam.loop_closing=1` turns it on.
   bool loop_closing = false;
   // Uncertainty gathered per second by an axis measured against the map [m/s], 0 .. 0.5
   // (an unmeasured axis gathers unmeasured_growth_mps): the back-correction gives each
