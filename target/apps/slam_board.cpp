@@ -157,10 +157,9 @@ void SlamBoard::process_scan(uint32_t now_ms) {
   const bool at_flight_altitude = nav_fresh && nav_.phase != boardlink::FlightPhase::kOnGround &&
                                   nav_.phase != boardlink::FlightPhase::kTakeOff &&
                                   nav_.phase != boardlink::FlightPhase::kLanding;
-  if (params_.restart_map_at_flight_altitude && at_flight_altitude && !flight_map_started_) {
-    slam_.reset(slam_.pose());  // keeps the pose the climb was tracked to; the velocity is ~0 in the hover
-    mapped_once_ = false;       // the flight's first map at this scan
-    flight_map_started_ = true;
+  if (params_.confirm_map_at_flight_altitude && at_flight_altitude && !flight_map_confirmed_) {
+    slam_.confirm_map_at_next_update();  // at the next regular map update
+    flight_map_confirmed_ = true;
   }
 
   // Mapping pauses while the vehicle turns on the spot (paper, section 5), and only runs

@@ -44,13 +44,16 @@ struct SlamBoardParams {
   nav::WallSensingParams walls{};
   ScanHealthParams scan_health{};  // frozen ranges, stamps that do not advance
   uint32_t map_period_ms = 1000;     // ms, range [200, 5000]: the paper's 1 Hz map update
-  // The map the flight keeps starts at flight altitude. On the ground and while climbing the
-  // laser's plane lies below the flight altitude and sweeps what the vehicle will fly over
-  // (the hall's 0.9 m mat stack, 10 m off, was mapped as a wall from the ground with the
-  // UTM-30LX); that first map only holds the pose through the climb. At the first scan the
-  // nav board reports a phase at altitude (hover, wall follow...) the map restarts from the
-  // pose reached, and is built from there. false: the ground map is kept.
-  bool restart_map_at_flight_altitude = true;
+  // The map the flight keeps is checked at flight altitude. On the ground and while
+  // climbing the laser's plane lies below the flight altitude and sweeps what the vehicle
+  // will fly over (the hall's 0.9 m mat stack, 10 m off, was mapped as a wall from the ground
+  // with the UTM-30LX: map max error 5.0 m). Once the nav board reports a phase at altitude
+  // (hover, wall follow...), the next map update removes the lines its scan sees through
+  // (OrthoSlam::confirm_map_at_next_update, slam/see_through.h): the clutter goes, the walls
+  // keep what the ground scans measured. (Restarting the map from the pose reached instead,
+  // or forcing that update at once, cost the office 0.005 m of mean and 0.03 m of max error.)
+  // false: the ground map is kept whole.
+  bool confirm_map_at_flight_altitude = true;
   float initial_yaw_rad = 0.0f;      // rad: the known start heading (the world frame's x axis)
   uint32_t nav_state_timeout_ms = 1000;  // ms: no NavState this long → assume not turning
   uint32_t stats_period_ms = 1000;   // ms: fault counters and mission status to telemetry
@@ -131,7 +134,7 @@ class SlamBoard final : private boardlink::Handler {
   bool have_scan_stamp_ = false;
   uint32_t last_map_ms_ = 0;
   bool mapped_once_ = false;
-  bool flight_map_started_ = false;  // the map restarted at flight altitude (see the params)
+  bool flight_map_confirmed_ = false;  // the map was confirmed at flight altitude (see the params)
   bool started_ = false;
   uint32_t slam_steps_ = 0;
   uint32_t last_cycle_us_ = 0;

@@ -8,6 +8,7 @@ icam_firmware_library(icam_target_slam
   orthogonal_fit.cpp
   motion_estimate.cpp
   line_map.cpp
+  see_through.cpp
   keyframes.cpp
   loop_closure.cpp
   ortho_slam.cpp

@@ -200,4 +200,10 @@ uint16_t LineMap::optimise(const SlamParams& params) {
   return merges;
 }
 
+void LineMap::remove(uint16_t i) {
+  if (i >= lines_.size()) return;
+  note_removed(lines_[i].id);
+  remove_at(i);
+}
+
 }  // namespace icam::slam

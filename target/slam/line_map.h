@@ -45,6 +45,9 @@ class LineMap {
   void shift(uint16_t i, float offset_m, float along_m);
   // Merges map lines changed in this update with any line they now match; returns merges.
   uint16_t optimise(const SlamParams& params);
+  // Removes line i (see_through.h: a line the scan sees through); noted in the journal.
+  // Call between begin_update() and optimise().
+  void remove(uint16_t i);
 
   uint16_t size() const { return static_cast<uint16_t>(lines_.size()); }
   const MapLine& operator[](uint16_t i) const { return lines_[i]; }

@@ -2,6 +2,8 @@
 
 #include <math.h>
 
+#include "target/slam/see_through.h"
+
 namespace icam::slam {
 namespace {
 constexpr float kSecondsPerMillisecond = 0.001f;
@@ -34,6 +36,7 @@ void OrthoSlam::reset(Pose2 start) {
   vx_mps_ = 0.0f;
   vy_mps_ = 0.0f;
   has_last_ = false;
+  confirm_next_update_ = false;
   unmeasured_x_s_ = 0.0f;
   unmeasured_y_s_ = 0.0f;
   measured_x_m_ = start.x_m;
@@ -313,6 +316,10 @@ StepResult OrthoSlam::run_step(const Scan& scan, float yaw_rad, uint32_t now_ms,
         case Integration::kDroppedFull: ++r.lines_dropped_full; break;
         case Integration::kDroppedInvalid: break;
       }
+    }
+    if (confirm_next_update_) {
+      r.lines_pruned = remove_seen_through(map_, points_, pose_.x_m, pose_.y_m, params_);
+      confirm_next_update_ = false;
     }
     r.lines_optimised = map_.optimise(params_);
     r.map_updated = true;

@@ -67,6 +67,7 @@ struct StepResult {
   uint16_t lines_added = 0;
   uint16_t lines_merged = 0;     // new lines merged into map lines
   uint16_t lines_optimised = 0;  // map lines merged into each other
+  uint16_t lines_pruned = 0;     // map lines the scan saw through (confirm_map_at_next_update())
   uint16_t lines_dropped_full = 0;
   bool map_full = false;
   // The yaw passed in was not finite: the scan was not used (the pose is the prediction,
@@ -114,6 +115,12 @@ class OrthoSlam {
   StepResult step(const Scan& scan, float yaw_rad, uint32_t now_ms, bool update_map,
                   const MotionPrior& prior);
 
+  // The next map update also removes the map lines its scan sees through (see_through.h;
+  // StepResult::lines_pruned): the SLAM board calls it at flight altitude, so what the
+  // laser saw only from the ground (clutter below the flight altitude) goes while the walls
+  // keep what the ground scans measured. The pose is untouched.
+  void confirm_map_at_next_update() { confirm_next_update_ = true; }
+
   const Pose2& pose() const { return pose_; }
   // Velocity estimate [m/s] (the constant-velocity prediction uses it).
   float velocity_x_mps() const { return vx_mps_; }
@@ -144,6 +151,7 @@ class OrthoSlam {
   float vy_mps_ = 0.0f;
   uint32_t last_ms_ = 0;
   bool has_last_ = false;
+  bool confirm_next_update_ = false;  // confirm_map_at_next_update()
   // Time each axis has gone without a measurement [s] (widens its search bound).
   float unmeasured_x_s_ = 0.0f;
   float unmeasured_y_s_ = 0.0f;

@@ -58,6 +58,8 @@ ParamIssue check(const SlamParams& p) {
   ICAM_RETURN_IF_BAD(check_range(p.max_step_dt_s, 0.2f, 10.0f, "slam.max_step_dt_s"));
   ICAM_RETURN_IF_BAD(check_range(p.map_merge_offset_m, 0.02f, 0.3f, "slam.map_merge_offset_m"));
   ICAM_RETURN_IF_BAD(check_range(p.map_merge_gap_m, 0.0f, 0.5f, "slam.map_merge_gap_m"));
+  ICAM_RETURN_IF_BAD(check_range(p.see_through_margin_m, 0.05f, 2.0f, "slam.see_through_margin_m"));
+  ICAM_RETURN_IF_BAD(check_range(as_float(p.see_through_min_rays), 1.0f, 100.0f, "slam.see_through_min_rays"));
   ICAM_RETURN_IF_BAD(check_range(p.keyframe_measured_growth_mps, 0.0f, 0.5f, "slam.keyframe_measured_growth_mps"));
   ICAM_RETURN_IF_BAD(check_range(as_float(p.loop_min_age_keyframes), 2.0f, 1000.0f, "slam.loop_min_age_keyframes"));
   ICAM_RETURN_IF_BAD(check_range(p.loop_search_m, 0.5f, 20.0f, "slam.loop_search_m"));

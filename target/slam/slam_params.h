@@ -182,6 +182,13 @@ struct SlamParams {
   // (with a 4 m scanner this cut the worst map error from 0.54 to 0.16 m), but a corridor
   // flown without any along-measurement stops growing until something measures it again.
   bool extend_when_unmeasured = false;
+  // A map line the scan sees through (see_through.h; the SLAM board's map at flight
+  // altitude): a ray that crosses the line within its extent and ends more than this beyond
+  // it [m], 0.05 .. 2 (above the range noise and the line's own spread) ...
+  float see_through_margin_m = 0.30f;
+  // ... at least this many such rays, 1 .. 100, and more of them than rays ending on the
+  // line, and the line is not there at this height (clutter the laser saw from the ground).
+  uint16_t see_through_min_rays = 3;
 
   // --- 8. loop closing and back-correction (loop_closure.h, keyframes.h) ---
   // Off: no keyframes, no loop search, no back-correction (the paper's SLAM). Off on the

@@ -38,6 +38,12 @@ TEST(SlamParamCheck, BadValuesAreNamed) {
   s.motion_prior_error_per_m = 1.5f;  // a prior wrong by more than its own move
   EXPECT_EQ(slam::check(s).error, slam::ParamError::kOutOfRange);
   EXPECT_EQ(std::string(slam::check(s).field), "slam.motion_prior_error_per_m");
+  s = {};
+  s.see_through_min_rays = 0;  // any line would go on no evidence
+  EXPECT_EQ(std::string(slam::check(s).field), "slam.see_through_min_rays");
+  s = {};
+  s.see_through_margin_m = 0.01f;  // inside the range noise
+  EXPECT_EQ(std::string(slam::check(s).field), "slam.see_through_margin_m");
 
   slam::ScanTranslationParams t;
   t.max_range_m = 13.0f;  // beyond the histogram's 12 m at 5 cm bins
