@@ -44,8 +44,8 @@ endforeach()
 # hall with the URG-04LX (5.6 m) completes without collision and meets its heading criterion
 # (the 25° wall is learned beside the axes and measures the heading where it alone is in view),
 # and flies the whole loop since the period's mean attitude and the matched pose window
-# (target/control), but it fails its map criteria (seed 5: mean error 0.37 m, precision 0.29,
-# recall 0.24; seeds 1-4: mean 0.12-0.27 m, precision 0.29-0.66): the position along the axis no
+# (target/control), but it fails its map criteria (seed 5: mean error 0.28 m, precision 0.29,
+# recall 0.24; seeds 1-4: mean 0.12-0.26 m, precision 0.29-0.66): the position along the axis no
 # wall within 5.6 m measures is dead reckoning from the attitude, whose floor with the rig's 3
 # mrad attitude noise is ~0.2 m per minute of flight (attitude_mean_test), and the walls first
 # seen after those stretches (the 11.8 m of the 25° wall above all, where both axes are dead-
