@@ -8,38 +8,18 @@ namespace {
 float min_f(float a, float b) { return a < b ? a : b; }
 float max_f(float a, float b) { return a > b ? a : b; }
 
-struct LoopWindow {
-  float mean_m = 0.0f;
-  float weight_m = 0.0f;
-  float support_m = 0.0f;  // each scan line once (its best candidate in the window)
-  uint16_t lines = 0;
-  bool below = false;      // a supporting scan line on the negative side of the vehicle
-  bool above = false;      // ... on the positive side
+// Which sides of the vehicle (across the axis) the scan lines supporting a window lie on.
+struct Sides {
+  bool below = false;  // a supporting scan line on the negative side of the vehicle
+  bool above = false;  // ... on the positive side
 };
-
-// Candidates within half of centre; they are generated grouped by scan line.
-LoopWindow loop_window(const Candidates& c, const OrthoLines& lines, float centre, float half) {
-  LoopWindow w;
-  float sum = 0.0f;
-  int32_t last_line = -1;
-  float last_weight = 0.0f;
+Sides sides_at(const Candidates& c, const OrthoLines& lines, float centre, float half) {
+  Sides s;
   for (const Candidate& k : c) {
     if (fabsf(k.position_m - centre) > half) continue;
-    w.weight_m += k.weight_m;
-    sum += k.weight_m * k.position_m;
-    if (static_cast<int32_t>(k.line) != last_line) {
-      w.support_m += last_weight;
-      last_line = k.line;
-      last_weight = k.weight_m;
-      ++w.lines;
-      if (lines[k.line].offset_m < 0.0f) w.below = true; else w.above = true;
-    } else if (k.weight_m > last_weight) {
-      last_weight = k.weight_m;
-    }
+    if (lines[k.line].offset_m < 0.0f) s.below = true; else s.above = true;
   }
-  w.support_m += last_weight;
-  w.mean_m = w.weight_m > 0.0f ? sum / w.weight_m : centre;
-  return w;
+  return s;
 }
 
 bool old_enough(const MapLine& m, const KeyframeChain& keyframes, const SlamParams& p) {
@@ -81,25 +61,26 @@ LoopMatch search_loop(const LoopQuery& q, const OrthoLines& lines, const LineMap
   float best_weight = -1.0f;
   float best_pos = q.across_m;
   for (const Candidate& k : scratch) {
-    const LoopWindow w = loop_window(scratch, lines, k.position_m, half);
+    const CandidateWindow w = window_at(scratch, k.position_m, half);
     if (w.weight_m > best_weight) {
       best_weight = w.weight_m;
       best_pos = k.position_m;
     }
   }
-  LoopWindow w = loop_window(scratch, lines, best_pos, half);
-  w = loop_window(scratch, lines, w.mean_m, half);
+  CandidateWindow w = window_at(scratch, best_pos, half);
+  w = window_at(scratch, w.mean_m, half);
+  const Sides sides = sides_at(scratch, lines, w.mean_m, half);
   // The strongest rival: any position clearly apart from the winner (two windows away).
   float rival_m = 0.0f;
   for (const Candidate& k : scratch) {
     if (fabsf(k.position_m - w.mean_m) <= 2.0f * half) continue;
-    const LoopWindow r = loop_window(scratch, lines, k.position_m, half);
+    const CandidateWindow r = window_at(scratch, k.position_m, half);
     rival_m = max_f(rival_m, r.weight_m);
   }
   out.correction_m = w.mean_m - q.across_m;
   out.support_m = w.support_m;
   out.lines = w.lines;
-  out.both_sides = w.below && w.above;
+  out.both_sides = sides.below && sides.above;
   out.rival_ratio = w.weight_m > 0.0f ? rival_m / w.weight_m : 1.0f;
   const SupportAnchor a = newest_support_anchor(q.line_axis, w.mean_m, half, q.along_m, min_overlap_m, lines,
                                                 map, keyframes);

@@ -8,19 +8,10 @@ namespace {
 float min_f(float a, float b) { return a < b ? a : b; }
 float max_f(float a, float b) { return a > b ? a : b; }
 
-struct Window {
-  float mean_m = 0.0f;
-  float weight_m = 0.0f;   // all candidates in the window
-  float support_m = 0.0f;  // each new line counted once
-  float offset_weight_m = 0.0f;  // of weight_m, from line offsets (not wall ends)
-  uint16_t lines = 0;
-  uint16_t candidates = 0;  // candidates inside the window
-};
+}  // namespace
 
-// Candidates within half_width of centre. They are grouped by new line (generated in line
-// order), so a line matching two map lines in the window counts once for the support.
-Window window_at(const Candidates& c, float centre, float half_width) {
-  Window w;
+CandidateWindow window_at(const Candidates& c, float centre, float half_width) {
+  CandidateWindow w;
   float sum = 0.0f;
   int32_t last_line = -1;
   float last_line_weight = 0.0f;
@@ -43,8 +34,6 @@ Window window_at(const Candidates& c, float centre, float half_width) {
   w.mean_m = w.weight_m > 0.0f ? sum / w.weight_m : centre;
   return w;
 }
-
-}  // namespace
 
 AxisEstimate estimate_axis(const AxisQuery& q, const OrthoLines& lines, const MapLine* map,
                            uint16_t map_count, const SlamParams& params, Candidates& scratch) {
@@ -108,7 +97,7 @@ AxisEstimate estimate_axis(const AxisQuery& q, const OrthoLines& lines, const Ma
   float best_weight = -1.0f;
   float best_pos = q.predicted_across_m;
   for (const Candidate& k : scratch) {
-    const Window w = window_at(scratch, k.position_m, half);
+    const CandidateWindow w = window_at(scratch, k.position_m, half);
     const bool nearer =
         fabsf(k.position_m - q.predicted_across_m) < fabsf(best_pos - q.predicted_across_m);
     if (w.weight_m > best_weight || (w.weight_m == best_weight && nearer)) {
@@ -117,7 +106,7 @@ AxisEstimate estimate_axis(const AxisQuery& q, const OrthoLines& lines, const Ma
     }
   }
   // Refinement: the weighted mean of the window, re-centred once on itself.
-  Window w = window_at(scratch, best_pos, half);
+  CandidateWindow w = window_at(scratch, best_pos, half);
   w = window_at(scratch, w.mean_m, half);
   est.support_m = w.support_m;
   est.matched_lines = w.lines;

@@ -55,6 +55,21 @@ struct Candidate {
 };
 using Candidates = icam::FixedVector<Candidate, kMaxCandidates>;
 
+// What the candidates within a window around one position add up to (the accumulation
+// point's support; the loop search, loop_closure.h, weighs its windows the same way).
+struct CandidateWindow {
+  float mean_m = 0.0f;
+  float weight_m = 0.0f;   // all candidates in the window
+  float support_m = 0.0f;  // each new line counted once (its best candidate in the window)
+  float offset_weight_m = 0.0f;  // of weight_m, from line offsets (not wall ends)
+  uint16_t lines = 0;
+  uint16_t candidates = 0;  // candidates inside the window
+};
+
+// Candidates within half_width of centre; c is grouped by new line (as estimate_axis and
+// search_loop generate it), so a line matching two map lines in the window counts once.
+CandidateWindow window_at(const Candidates& c, float centre, float half_width);
+
 // map[0..map_count) the global map; scratch holds the candidates (caller-owned, reused).
 AxisEstimate estimate_axis(const AxisQuery& query, const OrthoLines& lines, const MapLine* map,
                            uint16_t map_count, const SlamParams& params, Candidates& scratch);
