@@ -13,7 +13,7 @@ constexpr size_t kMaxNameChars = 48;
 constexpr float kMaxCount = 65535.0f;
 
 enum class Kind : uint8_t { kMetres, kDegrees, kCount, kFlag, kPrediction, kInitialYaw, kLaserStartStep, kLaserEndStep, kLaserCluster,
-                            kFrozenScans, kLoopClosing, kLoopBothSides, kLoopPersistUpdates };
+                            kFrozenScans, kLoopPersistUpdates };
 
 struct Entry {
   const char* name;
@@ -22,14 +22,18 @@ struct Entry {
   uint16_t slam::SlamParams::*slam_count;
   float heading::HeadingParams::*heading_float;
   bool heading::HeadingParams::*heading_flag;  // kFlag: 0 or 1
+  bool slam::SlamParams::*slam_flag;           // kFlag: 0 or 1
 };
 
-constexpr Entry slam_f(const char* n, float slam::SlamParams::*f) { return {n, Kind::kMetres, f, nullptr, nullptr, nullptr}; }
-constexpr Entry slam_deg(const char* n, float slam::SlamParams::*f) { return {n, Kind::kDegrees, f, nullptr, nullptr, nullptr}; }
-constexpr Entry slam_n(const char* n, uint16_t slam::SlamParams::*f) { return {n, Kind::kCount, nullptr, f, nullptr, nullptr}; }
-constexpr Entry head_f(const char* n, float heading::HeadingParams::*f) { return {n, Kind::kMetres, nullptr, nullptr, f, nullptr}; }
-constexpr Entry head_deg(const char* n, float heading::HeadingParams::*f) { return {n, Kind::kDegrees, nullptr, nullptr, f, nullptr}; }
-constexpr Entry head_flag(const char* n, bool heading::HeadingParams::*f) { return {n, Kind::kFlag, nullptr, nullptr, nullptr, f}; }
+constexpr Entry slam_f(const char* n, float slam::SlamParams::*f) { return {n, Kind::kMetres, f, nullptr, nullptr, nullptr, nullptr}; }
+constexpr Entry slam_deg(const char* n, float slam::SlamParams::*f) { return {n, Kind::kDegrees, f, nullptr, nullptr, nullptr, nullptr}; }
+constexpr Entry slam_n(const char* n, uint16_t slam::SlamParams::*f) { return {n, Kind::kCount, nullptr, f, nullptr, nullptr, nullptr}; }
+constexpr Entry head_f(const char* n, float heading::HeadingParams::*f) { return {n, Kind::kMetres, nullptr, nullptr, f, nullptr, nullptr}; }
+constexpr Entry head_deg(const char* n, float heading::HeadingParams::*f) { return {n, Kind::kDegrees, nullptr, nullptr, f, nullptr, nullptr}; }
+constexpr Entry head_flag(const char* n, bool heading::HeadingParams::*f) { return {n, Kind::kFlag, nullptr, nullptr, nullptr, f, nullptr}; }
+constexpr Entry slam_flag(const char* n, bool slam::SlamParams::*f) { return {n, Kind::kFlag, nullptr, nullptr, nullptr, nullptr, f}; }
+// A parameter with its own rule (the switch in apply_param).
+constexpr Entry special(const char* n, Kind k) { return {n, k, nullptr, nullptr, nullptr, nullptr, nullptr}; }
 
 using S = slam::SlamParams;
 using H = heading::HeadingParams;
@@ -69,10 +73,10 @@ const Entry kEntries[] = {
     slam_f("slam.loop_persist_tolerance_m", &S::loop_persist_tolerance_m),
     slam_f("slam.backcorrect_min_jump_m", &S::backcorrect_min_jump_m),
     // 0 or 1; a count 1..255.
-    {"slam.loop_closing", Kind::kLoopClosing, nullptr, nullptr, nullptr, nullptr},
-    {"slam.loop_both_sides", Kind::kLoopBothSides, nullptr, nullptr, nullptr, nullptr},
-    {"slam.loop_persist_updates", Kind::kLoopPersistUpdates, nullptr, nullptr, nullptr, nullptr},
-    {"prediction", Kind::kPrediction, nullptr, nullptr, nullptr, nullptr},
+    slam_flag("slam.loop_closing", &S::loop_closing),
+    slam_flag("slam.loop_both_sides", &S::loop_both_sides),
+    special("slam.loop_persist_updates", Kind::kLoopPersistUpdates),
+    special("prediction", Kind::kPrediction),
     head_f("heading.fit_radius_m", &H::fit_radius_m),
     head_f("heading.surface_gap_m", &H::surface_gap_m),
     head_f("heading.fit_min_linearity", &H::fit_min_linearity),
@@ -88,15 +92,15 @@ const Entry kEntries[] = {
     head_deg("heading.rotation_search_deg", &H::rotation_search_rad),
     head_f("heading.rotation_min_weight", &H::rotation_min_weight),
     head_f("heading.rotation_min_quality", &H::rotation_min_quality),
-    {"initial_yaw_deg", Kind::kInitialYaw, nullptr, nullptr, nullptr, nullptr},
+    special("initial_yaw_deg", Kind::kInitialYaw),
     // The steps the board asks the laser for (scip_client_params.h); the client checks them
     // against the sensor's PP at connection (a range beyond its capacity fails there).
-    {"laser.start_step", Kind::kLaserStartStep, nullptr, nullptr, nullptr, nullptr},
-    {"laser.end_step", Kind::kLaserEndStep, nullptr, nullptr, nullptr, nullptr},
-    {"laser.cluster", Kind::kLaserCluster, nullptr, nullptr, nullptr, nullptr},
+    special("laser.start_step", Kind::kLaserStartStep),
+    special("laser.end_step", Kind::kLaserEndStep),
+    special("laser.cluster", Kind::kLaserCluster),
     // Copies in a row that are a frozen laser (ScanHealthParams::frozen_scans): a replayed
     // keyframe log at 1 scan/s repeats each keyframe on the board's 5 scans/s by nature.
-    {"scan_health.frozen_scans", Kind::kFrozenScans, nullptr, nullptr, nullptr, nullptr},
+    special("scan_health.frozen_scans", Kind::kFrozenScans),
 };
 
 constexpr float kMaxStep = 9999.0f;   // four decimal digits on the wire
@@ -135,16 +139,12 @@ ParamError apply_param(const char* text, apps::SlamBoardParams* p) {
       break;
     case Kind::kFlag:
       if (v != 0.0f && v != 1.0f) return ParamError::kOutOfRange;
-      p->heading.*(e->heading_flag) = v != 0.0f;
+      if (e->slam_flag) p->slam.*(e->slam_flag) = v != 0.0f;
+      else p->heading.*(e->heading_flag) = v != 0.0f;
       break;
     case Kind::kPrediction:
       if (v != 0.0f && v != 1.0f) return ParamError::kOutOfRange;
       p->slam.prediction = v == 0.0f ? slam::Prediction::kZeroMotion : slam::Prediction::kConstantVelocity;
-      break;
-    case Kind::kLoopClosing:
-    case Kind::kLoopBothSides:
-      if (v != 0.0f && v != 1.0f) return ParamError::kOutOfRange;
-      (e->kind == Kind::kLoopClosing ? p->slam.loop_closing : p->slam.loop_both_sides) = v != 0.0f;
       break;
     case Kind::kLoopPersistUpdates:
       if (!(v >= 1.0f && v <= kMaxPersistUpdates) || v != floorf(v)) return ParamError::kOutOfRange;
