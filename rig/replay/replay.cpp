@@ -205,6 +205,10 @@ void set_param(ReplayOptions& o, const std::string& name, double value) {
     o.slam.loop_both_sides = value != 0.0;
     return;
   }
+  if (name == "slam.loop_ignore_alias_rivals") {
+    o.slam.loop_ignore_alias_rivals = value != 0.0;
+    return;
+  }
   if (name == "slam.loop_persist_updates") {
     o.slam.loop_persist_updates = static_cast<uint8_t>(std::clamp(value, 0.0, 255.0));
     return;
@@ -231,6 +235,7 @@ double get_param(const ReplayOptions& o, const std::string& name) {
   if (name == "slam.loop_closing") return o.slam.loop_closing ? 1.0 : 0.0;
   if (name == "slam.loop_both_sides") return o.slam.loop_both_sides ? 1.0 : 0.0;
   if (name == "slam.loop_persist_updates") return o.slam.loop_persist_updates;
+  if (name == "slam.loop_ignore_alias_rivals") return o.slam.loop_ignore_alias_rivals ? 1.0 : 0.0;
   if (name == "odometry_heading_as_motion") return o.odometry_heading_as_motion ? 1.0 : 0.0;
   if (name == "heading.track_rotation") return o.heading.track_rotation ? 1.0 : 0.0;
   if (name == "prediction") return o.slam.prediction == icam::slam::Prediction::kZeroMotion ? 0.0 : 1.0;
@@ -247,7 +252,7 @@ double get_param(const ReplayOptions& o, const std::string& name) {
 }
 
 std::vector<std::string> param_names() {
-  std::vector<std::string> out{"prediction", "slam.loop_closing", "slam.loop_both_sides", "slam.loop_persist_updates", "heading_rate_gain", "heading_rate_decay", "map_period_s", "track_rotation",
+  std::vector<std::string> out{"prediction", "slam.loop_closing", "slam.loop_both_sides", "slam.loop_persist_updates", "slam.loop_ignore_alias_rivals", "heading_rate_gain", "heading_rate_decay", "map_period_s", "track_rotation",
                                 "heading_rate_horizon_s", "scan_odometry", "scan_odometry.min_quality",
                                 "scan_odometry.peak_ratio", "scan_odometry.peak_flank_m", "scan_odometry.bin_width_m",
                                 "scan_odometry.min_facing_deg", "scan_odometry.max_range_m",
@@ -447,9 +452,9 @@ ReplayResult replay_offline(const CarmenLog& log, const ReplayOptions& o) {
     if (loop_trace && s.map_updated) {
       for (const icam::slam::LoopMatch* lm : {&s.loop_match_x, &s.loop_match_y}) {
         if (lm->candidates == 0) continue;
-        std::fprintf(stderr, "scan %zu %c found %d corr %.3f support %.2f lines %u both %d rival %.2f cands %u full %d anchor %u newest %u%s\n", i,
+        std::fprintf(stderr, "scan %zu %c found %d corr %.3f support %.2f lines %u both %d rival %.2f alias %u cands %u full %d anchor %u newest %u%s\n", i,
                      lm == &s.loop_match_x ? 'x' : 'y', lm->found, lm->correction_m, lm->support_m, lm->lines,
-                     lm->both_sides, lm->rival_ratio, lm->candidates, lm->candidates_full, lm->anchor_seq, slam->keyframes().newest_seq(),
+                     lm->both_sides, lm->rival_ratio, lm->alias_rivals, lm->candidates, lm->candidates_full, lm->anchor_seq, slam->keyframes().newest_seq(),
                      (lm == &s.loop_match_x ? s.loop_x : s.loop_y) ? " CLOSED" : "");
       }
     }

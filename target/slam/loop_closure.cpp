@@ -22,6 +22,28 @@ Sides sides_at(const Candidates& c, const OrthoLines& lines, float centre, float
   return s;
 }
 
+// The scan lines with a candidate in a window, one bit each (kMaxScanLines of them).
+struct LineSet {
+  static constexpr uint16_t kWords = (kMaxScanLines + 31) / 32;
+  uint32_t bits[kWords] = {};
+  void add(uint16_t line) { bits[line / 32] |= 1u << (line % 32); }
+  bool has(uint16_t line) const { return (bits[line / 32] >> (line % 32)) & 1u; }
+};
+LineSet lines_in(const Candidates& c, float centre, float half) {
+  LineSet s;
+  for (const Candidate& k : c) {
+    if (fabsf(k.position_m - centre) <= half) s.add(k.line);
+  }
+  return s;
+}
+// Every scan line supporting the window at centre is also in `winner`.
+bool only_winner_lines(const Candidates& c, float centre, float half, const LineSet& winner) {
+  for (const Candidate& k : c) {
+    if (fabsf(k.position_m - centre) <= half && !winner.has(k.line)) return false;
+  }
+  return true;
+}
+
 bool old_enough(const MapLine& m, const KeyframeChain& keyframes, const SlamParams& p) {
   if (keyframes.empty()) return false;
   const uint32_t seq = keyframes.unwrap(m.keyframe);
@@ -70,11 +92,19 @@ LoopMatch search_loop(const LoopQuery& q, const OrthoLines& lines, const LineMap
   CandidateWindow w = window_at(scratch, best_pos, half);
   w = window_at(scratch, w.mean_m, half);
   const Sides sides = sides_at(scratch, lines, w.mean_m, half);
-  // The strongest rival: any position clearly apart from the winner (two windows away).
+  // The strongest rival: any position clearly apart from the winner (two windows away),
+  // unless it is an alias (fewer lines, all of them the winner's: the same walls matched to
+  // the wrong old wall, slam_params.h loop_ignore_alias_rivals).
+  const LineSet winner_lines = lines_in(scratch, w.mean_m, half);
   float rival_m = 0.0f;
   for (const Candidate& k : scratch) {
     if (fabsf(k.position_m - w.mean_m) <= 2.0f * half) continue;
     const CandidateWindow r = window_at(scratch, k.position_m, half);
+    if (p.loop_ignore_alias_rivals && r.lines < w.lines &&
+        only_winner_lines(scratch, k.position_m, half, winner_lines)) {
+      ++out.alias_rivals;
+      continue;
+    }
     rival_m = max_f(rival_m, r.weight_m);
   }
   out.correction_m = w.mean_m - q.across_m;

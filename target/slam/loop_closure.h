@@ -42,6 +42,7 @@ struct LoopMatch {
   uint16_t lines = 0;          // scan lines agreeing with it
   bool both_sides = false;     // some on either side of the vehicle
   float rival_ratio = 0.0f;    // best rival window's weight / the winner's
+  uint16_t alias_rivals = 0;   // rival candidates whose window was an alias (not counted)
   uint16_t candidates = 0;
   uint32_t anchor_seq = 0;     // newest keyframe of the old map lines supporting the winner
   bool candidates_full = false;

@@ -217,6 +217,12 @@ struct SlamParams {
   // ... no rival position with more than this share of the winner's weight, 0 .. 1 (a
   // corridor of identical doors fits several positions) ...
   float loop_max_rival_ratio = 0.5f;
+  // A rival window whose scan lines all support the winner too, and fewer of them, is an
+  // alias, not a rival, when true: in a corridor each wall's scan line also fits the
+  // opposite old wall, one corridor width off, so with one line a side every true revisit
+  // had a rival of exactly half the winner's weight (ACES: 0.50-0.52, refused). A rival
+  // with a line of its own (one the winner leaves unexplained) always counts.
+  bool loop_ignore_alias_rivals = true;
   // ... and a correction of at least this [m], 0.02 .. 2 (smaller ones are the motion
   // estimate's business).
   float loop_min_correction_m = 0.15f;
