@@ -209,6 +209,14 @@ void set_param(ReplayOptions& o, const std::string& name, double value) {
     o.slam.loop_ignore_alias_rivals = value != 0.0;
     return;
   }
+  if (name == "slam.loop_pin_at_last_closure") {
+    o.slam.loop_pin_at_last_closure = value != 0.0;
+    return;
+  }
+  if (name == "slam.loop_pin_at_old_lines") {
+    o.slam.loop_pin_at_old_lines = value != 0.0;
+    return;
+  }
   if (name == "slam.loop_persist_updates") {
     o.slam.loop_persist_updates = static_cast<uint8_t>(std::clamp(value, 0.0, 255.0));
     return;
@@ -236,6 +244,8 @@ double get_param(const ReplayOptions& o, const std::string& name) {
   if (name == "slam.loop_both_sides") return o.slam.loop_both_sides ? 1.0 : 0.0;
   if (name == "slam.loop_persist_updates") return o.slam.loop_persist_updates;
   if (name == "slam.loop_ignore_alias_rivals") return o.slam.loop_ignore_alias_rivals ? 1.0 : 0.0;
+  if (name == "slam.loop_pin_at_last_closure") return o.slam.loop_pin_at_last_closure ? 1.0 : 0.0;
+  if (name == "slam.loop_pin_at_old_lines") return o.slam.loop_pin_at_old_lines ? 1.0 : 0.0;
   if (name == "odometry_heading_as_motion") return o.odometry_heading_as_motion ? 1.0 : 0.0;
   if (name == "heading.track_rotation") return o.heading.track_rotation ? 1.0 : 0.0;
   if (name == "prediction") return o.slam.prediction == icam::slam::Prediction::kZeroMotion ? 0.0 : 1.0;
@@ -252,7 +262,7 @@ double get_param(const ReplayOptions& o, const std::string& name) {
 }
 
 std::vector<std::string> param_names() {
-  std::vector<std::string> out{"prediction", "slam.loop_closing", "slam.loop_both_sides", "slam.loop_persist_updates", "slam.loop_ignore_alias_rivals", "heading_rate_gain", "heading_rate_decay", "map_period_s", "track_rotation",
+  std::vector<std::string> out{"prediction", "slam.loop_closing", "slam.loop_both_sides", "slam.loop_persist_updates", "slam.loop_ignore_alias_rivals", "slam.loop_pin_at_last_closure", "slam.loop_pin_at_old_lines", "heading_rate_gain", "heading_rate_decay", "map_period_s", "track_rotation",
                                 "heading_rate_horizon_s", "scan_odometry", "scan_odometry.min_quality",
                                 "scan_odometry.peak_ratio", "scan_odometry.peak_flank_m", "scan_odometry.bin_width_m",
                                 "scan_odometry.min_facing_deg", "scan_odometry.max_range_m",

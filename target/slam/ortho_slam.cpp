@@ -46,6 +46,8 @@ void OrthoSlam::reset(Pose2 start) {
   keyframes_.clear();
   measured_seq_x_ = 0;
   measured_seq_y_ = 0;
+  closed_seq_x_ = 0;
+  closed_seq_y_ = 0;
   loop_x_.reset();
   loop_y_.reset();
   loops_closed_ = 0;
@@ -68,6 +70,8 @@ bool OrthoSlam::jump_onto_old_lines(Axis line_axis, float measured_m, float pred
   // with the map), so the chain is pinned there when that is newer than the old lines.
   const uint32_t trusted = out.world_x ? measured_seq_x_ : measured_seq_y_;
   out.from_seq = trusted > a.seq ? trusted : a.seq;
+  const uint32_t closed = out.world_x ? closed_seq_x_ : closed_seq_y_;
+  if (closed > out.from_seq) out.from_seq = closed;
   out.from_var_m2 = keyframes_.variance_at(out.from_seq, out.world_x);
   return true;
 }
@@ -194,6 +198,16 @@ StepResult OrthoSlam::run_step(const Scan& scan, float yaw_rad, uint32_t now_ms,
                         jump_onto_old_lines(Axis::kY, ex.position_m, predicted.x_m, predicted.y_m, jump_x);
   const bool jumped_y = loops && ey.constrained &&
                         jump_onto_old_lines(Axis::kX, ey.position_m, predicted.y_m, predicted.x_m, jump_y);
+  // A map update's measurement that rests on old lines only ties the pose there to the old
+  // map (slam_params.h loop_pin_at_old_lines): a later loop is spread only after it.
+  auto on_old_lines = [&](const AxisEstimate& e, Axis line_axis, float along_m) {
+    if (!(loops && update_map && params_.loop_pin_at_old_lines && e.constrained && !keyframes_.empty())) return false;
+    const SupportAnchor a = newest_support_anchor(line_axis, e.position_m, params_.mode_window_m, along_m,
+                                                  params_.match_min_overlap_m, ortho_, map_, keyframes_);
+    return a.found && keyframes_.newest_seq() - a.seq >= params_.loop_min_age_keyframes;
+  };
+  const bool tied_x = on_old_lines(ex, Axis::kY, predicted.y_m);
+  const bool tied_y = on_old_lines(ey, Axis::kX, predicted.x_m);
   // The rate at which each axis's error grew this step [m/s] (a random walk: variance
   // rate^2 x dt): measured against the map, little; moved by a motion prior, the prior's
   // error share of its move; otherwise the prediction's: a constant-velocity one drifts by
@@ -261,6 +275,9 @@ StepResult OrthoSlam::run_step(const Scan& scan, float yaw_rad, uint32_t now_ms,
       c.world_x = world_x;
       c.correction_m = m.correction_m;
       c.from_seq = m.anchor_seq;
+      // An earlier closure of this axis tied the chain to the map there: pinned.
+      const uint32_t closed = world_x ? closed_seq_x_ : closed_seq_y_;
+      if (closed > c.from_seq) c.from_seq = closed;
       c.from_var_m2 = keyframes_.variance_at(m.anchor_seq, world_x);
       c.now_var_m2 = world_x ? var_x_m2_ : var_y_m2_;
       r.lines_backcorrected = static_cast<uint16_t>(r.lines_backcorrected + back_correct(c, keyframes_, map_));
@@ -294,6 +311,9 @@ StepResult OrthoSlam::run_step(const Scan& scan, float yaw_rad, uint32_t now_ms,
       anchor = static_cast<uint16_t>(seq);
       if (unmeasured_x_s_ == 0.0f) measured_seq_x_ = seq;
       if (unmeasured_y_s_ == 0.0f) measured_seq_y_ = seq;
+      // This keyframe holds the pose a loop closed at this update put on the old lines.
+      if ((r.loop_x && params_.loop_pin_at_last_closure) || tied_x) closed_seq_x_ = seq;
+      if ((r.loop_y && params_.loop_pin_at_last_closure) || tied_y) closed_seq_y_ = seq;
     }
     for (const OrthoLine& o : ortho_) {
       MapLine m;

@@ -235,6 +235,14 @@ struct SlamParams {
   // within the normal search (an axis measured again after dead reckoning): it is spread
   // back over the keyframes like a detected loop.
   float backcorrect_min_jump_m = 0.10f;
+  // A closed loop pins the chain where it closed, when true: a later correction of the same
+  // axis is spread only over the keyframes after the last closure (or after its own old
+  // lines' keyframe, when newer). The 1-D chain is then pinned at both ends of each stretch
+  // between closures instead of being bent again through a stretch an earlier loop already
+  // tied to the map: on ACES with odometry a closure anchored 900 keyframes back otherwise
+  // moved an earlier closure's revisit 0.4 m off the place it had been put on.
+  bool loop_pin_at_last_closure = true;
+  bool loop_pin_at_old_lines = true;
 };
 
 // Angle tolerance of the orthogonal fit for a line of `points` points; 0 below the table's
