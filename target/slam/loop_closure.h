@@ -77,6 +77,28 @@ class LoopTracker {
   float last_correction_m_ = 0.0f;
 };
 
+// Per axis, the newest keyframe whose pose was put on the old map: by a closed loop, or by
+// a map update's measurement resting on old lines only (slam_params.h
+// loop_pin_at_last_closure, loop_pin_at_old_lines). A later correction of that axis is
+// spread only after it: the stretch up to there is tied to the map, and bending it again
+// would undo what the earlier loop, or the old lines, put right.
+class ChainPins {
+ public:
+  void reset() { x_seq_ = y_seq_ = 0; }
+  void tie(bool world_x, uint32_t seq) { (world_x ? x_seq_ : y_seq_) = seq; }
+  uint32_t tied(bool world_x) const { return world_x ? x_seq_ : y_seq_; }
+  // The chain's pinned end for a correction of that axis resting on old lines of keyframe
+  // from_seq: the newer of the two.
+  uint32_t spread_from(bool world_x, uint32_t from_seq) const {
+    const uint32_t t = tied(world_x);
+    return t > from_seq ? t : from_seq;
+  }
+
+ private:
+  uint32_t x_seq_ = 0;
+  uint32_t y_seq_ = 0;
+};
+
 // Moves the keyframes and the map lines anchored after c.from_seq by their share of c
 // (keyframes.h); returns the map lines moved.
 uint16_t back_correct(const AxisCorrection& c, KeyframeChain& keyframes, LineMap& map);

@@ -46,8 +46,7 @@ void OrthoSlam::reset(Pose2 start) {
   keyframes_.clear();
   measured_seq_x_ = 0;
   measured_seq_y_ = 0;
-  closed_seq_x_ = 0;
-  closed_seq_y_ = 0;
+  pins_.reset();
   loop_x_.reset();
   loop_y_.reset();
   loops_closed_ = 0;
@@ -70,8 +69,7 @@ bool OrthoSlam::jump_onto_old_lines(Axis line_axis, float measured_m, float pred
   // with the map), so the chain is pinned there when that is newer than the old lines.
   const uint32_t trusted = out.world_x ? measured_seq_x_ : measured_seq_y_;
   out.from_seq = trusted > a.seq ? trusted : a.seq;
-  const uint32_t closed = out.world_x ? closed_seq_x_ : closed_seq_y_;
-  if (closed > out.from_seq) out.from_seq = closed;
+  out.from_seq = pins_.spread_from(out.world_x, out.from_seq);
   out.from_var_m2 = keyframes_.variance_at(out.from_seq, out.world_x);
   return true;
 }
@@ -275,9 +273,8 @@ StepResult OrthoSlam::run_step(const Scan& scan, float yaw_rad, uint32_t now_ms,
       c.world_x = world_x;
       c.correction_m = m.correction_m;
       c.from_seq = m.anchor_seq;
-      // An earlier closure of this axis tied the chain to the map there: pinned.
-      const uint32_t closed = world_x ? closed_seq_x_ : closed_seq_y_;
-      if (closed > c.from_seq) c.from_seq = closed;
+      // An earlier closure or old-line measurement of this axis tied the chain there.
+      c.from_seq = pins_.spread_from(world_x, c.from_seq);
       c.from_var_m2 = keyframes_.variance_at(m.anchor_seq, world_x);
       c.now_var_m2 = world_x ? var_x_m2_ : var_y_m2_;
       r.lines_backcorrected = static_cast<uint16_t>(r.lines_backcorrected + back_correct(c, keyframes_, map_));
@@ -311,9 +308,10 @@ StepResult OrthoSlam::run_step(const Scan& scan, float yaw_rad, uint32_t now_ms,
       anchor = static_cast<uint16_t>(seq);
       if (unmeasured_x_s_ == 0.0f) measured_seq_x_ = seq;
       if (unmeasured_y_s_ == 0.0f) measured_seq_y_ = seq;
-      // This keyframe holds the pose a loop closed at this update put on the old lines.
-      if ((r.loop_x && params_.loop_pin_at_last_closure) || tied_x) closed_seq_x_ = seq;
-      if ((r.loop_y && params_.loop_pin_at_last_closure) || tied_y) closed_seq_y_ = seq;
+      // This keyframe holds a pose put on the old lines (a loop closed at this update, or
+      // the measurement rested on old lines only).
+      if ((r.loop_x && params_.loop_pin_at_last_closure) || tied_x) pins_.tie(true, seq);
+      if ((r.loop_y && params_.loop_pin_at_last_closure) || tied_y) pins_.tie(false, seq);
     }
     for (const OrthoLine& o : ortho_) {
       MapLine m;

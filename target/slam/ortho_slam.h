@@ -167,10 +167,8 @@ class OrthoSlam {
   // The newest keyframe at which each axis was measured (not dead-reckoned).
   uint32_t measured_seq_x_ = 0;
   uint32_t measured_seq_y_ = 0;
-  // The keyframe at which each axis's last loop closed (0: none yet): a later correction of
-  // that axis is spread only after it (slam_params.h loop_pin_at_last_closure).
-  uint32_t closed_seq_x_ = 0;
-  uint32_t closed_seq_y_ = 0;
+  // Where each axis was last put on the old map (loop_closure.h ChainPins).
+  ChainPins pins_;
   LoopTracker loop_x_;
   LoopTracker loop_y_;
   uint32_t loops_closed_ = 0;

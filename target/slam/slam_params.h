@@ -25,7 +25,7 @@ constexpr uint16_t kMaxJournalIds = 160;
 // (1 Hz on the board); when full, every other one is dropped, so the chain covers the whole
 // flight at a coarser spacing (64: the first minute at 1 s, a 480 s mission at 8 s, ACES's
 // 1,366 s at 32 s). 1.3 KiB of the board's RAM, which is within 6 KiB of its 64 KiB.
-constexpr uint16_t kMaxKeyframes = 64;
+constexpr uint16_t kMaxKeyframes = 128;
 // Entries of the orthogonal fit's tolerance table (fig. 7 of the paper).
 constexpr uint8_t kToleranceSteps = 6;
 
@@ -242,6 +242,12 @@ struct SlamParams {
   // tied to the map: on ACES with odometry a closure anchored 900 keyframes back otherwise
   // moved an earlier closure's revisit 0.4 m off the place it had been put on.
   bool loop_pin_at_last_closure = true;
+  // ... and so does a map update whose measurement of the axis rests on old lines only
+  // (anchored at least loop_min_age_keyframes back), when true: the motion estimate put the
+  // pose on the old map there without a loop (a revisit within the normal search). On ACES
+  // with odometry, without it a later loop bent the stretches of earlier revisits and the
+  // corrected trajectory was worse than the online one (0.093 against 0.086 m); with it
+  // and 128 keyframes, better (0.076 against 0.080 m).
   bool loop_pin_at_old_lines = true;
 };
 

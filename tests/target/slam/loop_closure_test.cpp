@@ -1,7 +1,8 @@
 // Loop closing and back-correction (target/slam keyframes.h, loop_closure.h): the keyframe
 // chain when full, the spread of a correction over a drifted stretch and the map lines that
 // move with it, and the wide search's refusals (a corridor of identical door frames must
-// not close; a loop needs support on both sides and persistence).
+// not close; a loop needs support on both sides and persistence; a corridor's opposite wall
+// is an alias, not a rival).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -119,6 +120,62 @@ TEST(SlamKeyframes, CorrectionGoesToTheDeadReckonedStretchAndTheLinesMoveWithIt)
   EXPECT_EQ(map.size(), 3);
 }
 
+TEST(SlamKeyframes, ALaterLoopIsSpreadOnlyAfterWhereTheAxisWasLastPutOnTheOldMap) {
+  // x over 25 keyframes (a second each): measured 0-5, dead-reckoned 5-10 (drifted +1 m),
+  // a loop at 10 onto old lines of keyframe 0 puts it right; measured against those old
+  // lines 10-15 (each update ties x there); dead-reckoned 15-24 (+0.5 m); a second loop at
+  // 24 rests on old lines of keyframe 3. Pinned at the last tie (15) it leaves the first
+  // loop's stretch as that loop put it; pinned at 3 it bends it back by a third of its metre.
+  SlamParams p;
+  auto build = [&](KeyframeChain& chain, float& var) {
+    var = 0.0f;
+    for (uint32_t k = 0; k < 25; ++k) {
+      const bool measured = k <= 5 || (k > 10 && k <= 15);
+      const float g = measured ? p.keyframe_measured_growth_mps : p.unmeasured_growth_mps;
+      if (k > 0) var += g * g;
+      chain.push(static_cast<float>(k), 0.0f, var, 0.0f);
+    }
+  };
+  auto correction = [](const KeyframeChain& chain, float var, float c_m, uint32_t from) {
+    AxisCorrection c;
+    c.world_x = true;
+    c.correction_m = c_m;
+    c.from_seq = from;
+    c.from_var_m2 = chain.variance_at(from, true);
+    c.now_var_m2 = var;
+    return c;
+  };
+  for (const bool pinned : {true, false}) {
+    KeyframeChain chain;
+    float var = 0.0f;
+    build(chain, var);
+    LineMap map;
+    // The first loop as closed at keyframe 10 (the chain up to there; keyframe 10 gets all).
+    AxisCorrection first = correction(chain, chain.variance_at(10, true), -1.0f, 0);
+    ChainPins pins;
+    first.from_seq = pins.spread_from(true, 0);
+    (void)back_correct(first, chain, map);
+    for (uint32_t k = 10; k <= 15; ++k) pins.tie(true, k);
+    const float at10 = chain[10].x_m;
+    const float at5 = chain[5].x_m;
+    EXPECT_NEAR(at10, 9.0f, 1e-4f);
+    // The second loop; its own old lines are keyframe 3's.
+    const uint32_t from = pinned ? pins.spread_from(true, 3) : 3;
+    (void)back_correct(correction(chain, var, -0.5f, from), chain, map);
+    EXPECT_NEAR(chain[24].x_m, 24.0f - 1.0f - 0.5f, 1e-4f);  // the current pose: pinned to the old lines
+    if (pinned) {
+      EXPECT_EQ(from, 15u);
+      EXPECT_FLOAT_EQ(chain[10].x_m, at10);
+      EXPECT_FLOAT_EQ(chain[5].x_m, at5);
+      EXPECT_FLOAT_EQ(chain[15].x_m, 14.0f);
+      EXPECT_NEAR(chain[20].x_m, 19.0f - 0.5f * 5.0f / 9.0f, 1e-3f);  // 5 of the 9 drifting seconds
+    } else {
+      // The 5 drifting seconds before keyframe 10 against the 9 after 15: 5/14 of 0.5 m.
+      EXPECT_NEAR(chain[10].x_m - at10, -0.5f * 5.0f / 14.0f, 0.01f);
+    }
+  }
+}
+
 // A chain of `n` keyframes so that map lines anchored at 0 are old.
 KeyframeChain old_chain(uint32_t n) {
   KeyframeChain chain;
@@ -196,6 +253,63 @@ TEST(SlamLoopSearch, ACorridorOfIdenticalDoorFramesDoesNotCloseFalsely) {
   const LoopMatch m = search_loop(q, scan, map, chain, p, scratch);
   EXPECT_FALSE(m.found);
   EXPECT_GT(m.rival_ratio, p.loop_max_rival_ratio);
+}
+
+// A corridor 2 m wide mapped long ago (old walls across x at x = 0 and x = 2); the vehicle
+// is really at x = 1 and believes it is at 1.8. Each scan wall also fits the opposite old
+// wall, one corridor width off, with one line: ACES's every revisit (rival 0.50-0.52).
+struct Corridor {
+  SlamParams p;
+  KeyframeChain chain = old_chain(p.loop_min_age_keyframes + 5);
+  LineMap map;
+  OrthoLines scan;
+  LoopQuery q;
+  Candidates scratch;
+  Corridor() {
+    map.begin_update();
+    (void)map.integrate(line(Axis::kY, 0.0f, -3.0f, 3.0f, 0), p);
+    (void)map.integrate(line(Axis::kY, 2.0f, -3.0f, 3.0f, 0), p);
+    (void)map.optimise(p);
+    (void)scan.push_back(scan_line(Axis::kY, -1.0f, -2.0f, 2.0f));  // west wall, 4 m seen
+    (void)scan.push_back(scan_line(Axis::kY, 1.0f, -1.5f, 1.5f));   // east wall, 3 m seen
+    q.line_axis = Axis::kY;
+    q.across_m = 1.8f;
+  }
+};
+
+TEST(SlamLoopSearch, TheOppositeWallOfACorridorIsAnAliasNotARival) {
+  Corridor c;
+  // The west wall matched to the old east wall puts the vehicle at 3 with 4 of the
+  // winner's 7 m: a rival of 0.57, which refused the true loop before.
+  c.p.loop_ignore_alias_rivals = false;
+  const LoopMatch before = search_loop(c.q, c.scan, c.map, c.chain, c.p, c.scratch);
+  EXPECT_FALSE(before.found);
+  EXPECT_NEAR(before.rival_ratio, 4.0f / 7.0f, 1e-4f);
+  EXPECT_EQ(before.alias_rivals, 0);
+  // Its one line is the winner's too, and the winner has two: an alias.
+  c.p.loop_ignore_alias_rivals = true;
+  const LoopMatch m = search_loop(c.q, c.scan, c.map, c.chain, c.p, c.scratch);
+  ASSERT_TRUE(m.found);
+  EXPECT_NEAR(m.correction_m, -0.8f, 1e-4f);
+  EXPECT_EQ(m.lines, 2);
+  EXPECT_TRUE(m.both_sides);
+  EXPECT_FLOAT_EQ(m.rival_ratio, 0.0f);
+  EXPECT_GE(m.alias_rivals, 2);  // the west wall at 3 and the east wall at -1
+}
+
+TEST(SlamLoopSearch, ARivalThatExplainsALineTheWinnerDoesNotStillRefuses) {
+  // The same corridor and an old wall at x = 6; a 1 m scan line 3 m east fits it only with
+  // the vehicle at 3, where the west wall's alias is: that position explains a line the
+  // winner at 1 does not (two lines, 5 m against 7 m), so it is a real rival.
+  Corridor c;
+  c.map.begin_update();
+  (void)c.map.integrate(line(Axis::kY, 6.0f, -3.0f, 3.0f, 0), c.p);
+  (void)c.map.optimise(c.p);
+  (void)c.scan.push_back(scan_line(Axis::kY, 3.0f, -0.5f, 0.5f));
+  const LoopMatch m = search_loop(c.q, c.scan, c.map, c.chain, c.p, c.scratch);
+  EXPECT_FALSE(m.found);
+  EXPECT_NEAR(m.correction_m, -0.8f, 1e-4f);  // the winner is still the true position
+  EXPECT_NEAR(m.rival_ratio, 5.0f / 7.0f, 1e-4f);
 }
 
 TEST(SlamLoopParams, TheTableChecksTheLoopRanges) {
