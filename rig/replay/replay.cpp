@@ -66,6 +66,7 @@ const ParamEntry kParams[] = {
     ICAM_SLAM_F(keyframe_measured_growth_mps), ICAM_SLAM_N(loop_min_age_keyframes), ICAM_SLAM_F(loop_search_m),
     ICAM_SLAM_F(loop_min_support_m), ICAM_SLAM_N(loop_min_lines), ICAM_SLAM_F(loop_max_rival_ratio),
     ICAM_SLAM_F(loop_min_correction_m), ICAM_SLAM_F(loop_persist_tolerance_m), ICAM_SLAM_F(backcorrect_min_jump_m),
+    ICAM_SLAM_F(loop_max_drift_sigmas),
     ICAM_HEAD_F(fit_radius_m), ICAM_HEAD_F(surface_gap_m), ICAM_HEAD_F(fit_min_linearity),
     ICAM_HEAD_F(min_support), ICAM_HEAD_F(min_quality),
     ICAM_HEAD_DEG("max_yaw_change_deg", max_yaw_change_rad), ICAM_HEAD_DEG("track_window_deg", track_window_rad),
@@ -462,9 +463,9 @@ ReplayResult replay_offline(const CarmenLog& log, const ReplayOptions& o) {
     if (loop_trace && s.map_updated) {
       for (const icam::slam::LoopMatch* lm : {&s.loop_match_x, &s.loop_match_y}) {
         if (lm->candidates == 0) continue;
-        std::fprintf(stderr, "scan %zu %c found %d corr %.3f support %.2f lines %u both %d rival %.2f alias %u cands %u full %d anchor %u newest %u%s\n", i,
+        std::fprintf(stderr, "scan %zu %c found %d corr %.3f support %.2f lines %u both %d rival %.2f alias %u sigma %.2f%s cands %u full %d anchor %u newest %u%s\n", i,
                      lm == &s.loop_match_x ? 'x' : 'y', lm->found, lm->correction_m, lm->support_m, lm->lines,
-                     lm->both_sides, lm->rival_ratio, lm->alias_rivals, lm->candidates, lm->candidates_full, lm->anchor_seq, slam->keyframes().newest_seq(),
+                     lm->both_sides, lm->rival_ratio, lm->alias_rivals, lm->drift_sigma_m, lm->beyond_drift ? " BEYOND" : "", lm->candidates, lm->candidates_full, lm->anchor_seq, slam->keyframes().newest_seq(),
                      (lm == &s.loop_match_x ? s.loop_x : s.loop_y) ? " CLOSED" : "");
       }
     }

@@ -121,6 +121,16 @@ LoopMatch search_loop(const LoopQuery& q, const OrthoLines& lines, const LineMap
   return out;
 }
 
+void gate_by_drift(LoopMatch& m, bool world_x, float now_var_m2, const KeyframeChain& keyframes,
+                   const SlamParams& p) {
+  const float gathered_m2 = now_var_m2 - keyframes.variance_at(m.anchor_seq, world_x);
+  m.drift_sigma_m = gathered_m2 > 0.0f ? sqrtf(gathered_m2) : 0.0f;
+  if (m.found && p.loop_max_drift_sigmas > 0.0f && fabsf(m.correction_m) > p.loop_max_drift_sigmas * m.drift_sigma_m) {
+    m.found = false;
+    m.beyond_drift = true;
+  }
+}
+
 SupportAnchor newest_support_anchor(Axis line_axis, float position_m, float half_width_m, float along_m,
                                     float min_overlap_m, const OrthoLines& lines, const LineMap& map,
                                     const KeyframeChain& keyframes) {

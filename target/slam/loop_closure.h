@@ -43,6 +43,10 @@ struct LoopMatch {
   bool both_sides = false;     // some on either side of the vehicle
   float rival_ratio = 0.0f;    // best rival window's weight / the winner's
   uint16_t alias_rivals = 0;   // rival candidates whose window was an alias (not counted)
+  // Set by gate_by_drift: the standard deviation of the drift gathered since anchor_seq
+  // (keyframes.h), and whether the correction was refused as beyond loop_max_drift_sigmas of it.
+  float drift_sigma_m = 0.0f;
+  bool beyond_drift = false;
   uint16_t candidates = 0;
   uint32_t anchor_seq = 0;     // newest keyframe of the old map lines supporting the winner
   bool candidates_full = false;
@@ -51,6 +55,13 @@ struct LoopMatch {
 // The wide search over the old part of the map. scratch: reused candidates.
 LoopMatch search_loop(const LoopQuery& q, const OrthoLines& lines, const LineMap& map,
                       const KeyframeChain& keyframes, const SlamParams& params, Candidates& scratch);
+
+// The drift gate: the chain gathered a variance of now_var_m2 minus the variance at
+// m.anchor_seq since the old lines were mapped; a correction beyond loop_max_drift_sigmas
+// standard deviations of it is another place that looks alike, not this one come back
+// (m.found cleared, m.beyond_drift set). Sets m.drift_sigma_m either way.
+void gate_by_drift(LoopMatch& m, bool world_x, float now_var_m2, const KeyframeChain& keyframes,
+                   const SlamParams& params);
 
 // The newest keyframe among the map lines that put a scan line of line_axis within
 // half_width_m of position_m (the lines a motion estimate's winner rests on); min_overlap_m

@@ -265,8 +265,9 @@ StepResult OrthoSlam::run_step(const Scan& scan, float yaw_rad, uint32_t now_ms,
       q.line_axis = world_x ? Axis::kY : Axis::kX;
       q.across_m = world_x ? pose_.x_m : pose_.y_m;
       q.along_m = world_x ? pose_.y_m : pose_.x_m;
-      const LoopMatch m = search_loop(q, ortho_, map_, keyframes_, params_, candidates_);
+      LoopMatch m = search_loop(q, ortho_, map_, keyframes_, params_, candidates_);
       r.scratch_full = r.scratch_full || m.candidates_full;
+      gate_by_drift(m, world_x, world_x ? var_x_m2_ : var_y_m2_, keyframes_, params_);
       (world_x ? r.loop_match_x : r.loop_match_y) = m;
       if (!(world_x ? loop_x_ : loop_y_).confirm(m, params_)) continue;
       AxisCorrection c;

@@ -67,6 +67,7 @@ ParamIssue check(const SlamParams& p) {
   ICAM_RETURN_IF_BAD(check_range(as_float(p.loop_min_lines), 1.0f, 20.0f, "slam.loop_min_lines"));
   ICAM_RETURN_IF_BAD(check_range(p.loop_max_rival_ratio, 0.0f, 1.0f, "slam.loop_max_rival_ratio"));
   ICAM_RETURN_IF_BAD(check_range(p.loop_min_correction_m, 0.02f, 2.0f, "slam.loop_min_correction_m"));
+  ICAM_RETURN_IF_BAD(check_range(p.loop_max_drift_sigmas, 0.0f, 100.0f, "slam.loop_max_drift_sigmas"));
   ICAM_RETURN_IF_BAD(check_range(as_float(p.loop_persist_updates), 1.0f, 20.0f, "slam.loop_persist_updates"));
   ICAM_RETURN_IF_BAD(check_range(p.loop_persist_tolerance_m, 0.01f, 1.0f, "slam.loop_persist_tolerance_m"));
   ICAM_RETURN_IF_BAD(check_range(p.backcorrect_min_jump_m, 0.02f, 2.0f, "slam.backcorrect_min_jump_m"));

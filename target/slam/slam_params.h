@@ -223,6 +223,9 @@ struct SlamParams {
   // had a rival of exactly half the winner's weight (ACES: 0.50-0.52, refused). A rival
   // with a line of its own (one the winner leaves unexplained) always counts.
   bool loop_ignore_alias_rivals = true;
+  // ... a correction within this many standard deviations of the drift the chain gathered
+  // since the old lines' keyframe (keyframes.h variances), 0 (off) .. 100 ...
+  float loop_max_drift_sigmas = 5.0f;
   // ... and a correction of at least this [m], 0.02 .. 2 (smaller ones are the motion
   // estimate's business).
   float loop_min_correction_m = 0.15f;

@@ -312,6 +312,36 @@ TEST(SlamLoopSearch, ARivalThatExplainsALineTheWinnerDoesNotStillRefuses) {
   EXPECT_NEAR(m.rival_ratio, 5.0f / 7.0f, 1e-4f);
 }
 
+TEST(SlamLoopSearch, ACorrectionFarBeyondTheDriftGatheredSinceTheOldLinesIsRefused) {
+  // The corridor's true loop (-0.8 m) after 40 keyframes: measured all the way (the chain
+  // gathered 0.005 m/s x sqrt(40 s) = 3 cm of drift: 0.8 m is 25 sigma), or dead-reckoned
+  // for 20 of them (0.05 m/s x sqrt(20 s) = 0.22 m: 3.6 sigma, within 5).
+  Corridor c;
+  ASSERT_FLOAT_EQ(c.p.loop_max_drift_sigmas, 5.0f);
+  for (const bool drifted : {false, true}) {
+    KeyframeChain chain;
+    float var = 0.0f;
+    for (uint32_t k = 0; k < 40; ++k) {
+      const float g = drifted && k >= 20 ? c.p.unmeasured_growth_mps : c.p.keyframe_measured_growth_mps;
+      if (k > 0) var += g * g;
+      chain.push(0.0f, 0.0f, var, 0.0f);
+    }
+    LoopMatch m = search_loop(c.q, c.scan, c.map, chain, c.p, c.scratch);
+    ASSERT_TRUE(m.found);
+    EXPECT_EQ(m.anchor_seq, 0u);
+    gate_by_drift(m, true, var, chain, c.p);
+    EXPECT_NEAR(m.drift_sigma_m, std::sqrt(var), 1e-4f);
+    EXPECT_EQ(m.found, drifted) << drifted;
+    EXPECT_EQ(m.beyond_drift, !drifted);
+    // Off (0): no gate.
+    SlamParams off = c.p;
+    off.loop_max_drift_sigmas = 0.0f;
+    LoopMatch n = search_loop(c.q, c.scan, c.map, chain, off, c.scratch);
+    gate_by_drift(n, true, var, chain, off);
+    EXPECT_TRUE(n.found);
+  }
+}
+
 TEST(SlamLoopParams, TheTableChecksTheLoopRanges) {
   SlamParams p;
   EXPECT_TRUE(check(p).ok());
@@ -322,6 +352,9 @@ TEST(SlamLoopParams, TheTableChecksTheLoopRanges) {
   EXPECT_FALSE(check(p).ok());
   p = SlamParams{};
   p.loop_max_rival_ratio = 1.5f;
+  EXPECT_FALSE(check(p).ok());
+  p = SlamParams{};
+  p.loop_max_drift_sigmas = -1.0f;
   EXPECT_FALSE(check(p).ok());
 }
 
