@@ -25,7 +25,7 @@ constexpr uint16_t kMaxJournalIds = 160;
 // (1 Hz on the board); when full, every other one is dropped, so the chain covers the whole
 // flight at a coarser spacing (64: the first minute at 1 s, a 480 s mission at 8 s, ACES's
 // 1,366 s at 32 s). 1.3 KiB of the board's RAM, which is within 6 KiB of its 64 KiB.
-constexpr uint16_t kMaxKeyframes = 128;
+constexpr uint16_t kMaxKeyframes = 64;
 // Entries of the orthogonal fit's tolerance table (fig. 7 of the paper).
 constexpr uint8_t kToleranceSteps = 6;
 
