@@ -321,12 +321,15 @@ ReplayOptions real_log_options() {
   // odometry: the axis a corridor does not measure moves with the scans instead of stopping
   // (ACES without odometry 0.695 -> 0.463 m, median 0.237 -> 0.056 m).
   o.scan_odometry = true;
-  // Loop closing with back-correction (target/slam loop_closure.h) stays off here too
-  // (`--param slam.loop_closing=1`), measured on ACES 2026-12-13 (corrected trajectory,
-  // without / with odometry): off 0.502 / 0.108 m; on with an 8 m search 0.554 / 0.110 m
-  // (one closure each, the one without odometry 6.6 m in x, towards the odometry run's
-  // path); one side allowed 0.436 / 0.214 m: with the odometry two closures of 7.3 and
-  // 7.7 m from two lines on one side each are wrong (README, "Loop closing").
+  // Loop closing with back-correction (target/slam loop_closure.h), on here (off on the
+  // board): with the corridor's opposite wall read as an alias, the chain pinned where the
+  // pose was put on old lines, and the drift gate, it is a gain with odometry on both logs
+  // (ACES 0.108 -> 0.077 m, CSAIL 1.496 -> 0.964 m) and about neutral without (0.320 ->
+  // 0.331, 2.103 -> 2.096 m). The search is 8 m wide: real logs come back farther off than
+  // a board's flight (5 m closes no CSAIL loop; 6-8 m close the same two; README "Loop
+  // closing" has the landscape). `--param slam.loop_closing=0` for the SLAM without it.
+  o.slam.loop_closing = true;
+  o.slam.loop_search_m = 8.0f;
   return o;
 }
 
@@ -387,14 +390,20 @@ ReplayResult replay_offline(const CarmenLog& log, const ReplayOptions& o) {
   heading->reset(static_cast<float>(r.initial_yaw_rad));
   slam->reset(icam::slam::Pose2{0.0f, 0.0f, static_cast<float>(r.initial_yaw_rad)});
 
-  // Keyframes as created (by seq): their time and pose then, to turn the final chain's
-  // corrections into a corrected trajectory.
+  // Keyframes as created (by seq): their time and pose then (less the corrections applied
+  // to the pose so far), to turn the final chain's corrections into a corrected trajectory.
   struct KeyframeAtCreation {
     double t_s;
     double x_m, y_m;
   };
   std::vector<KeyframeAtCreation> created;
   std::vector<long> step_keyframe;  // per estimate: the newest keyframe's seq then (-1: none)
+  // The corrections the SLAM applied to its current pose so far (loops and jumps onto old
+  // lines), per estimate: the online pose jumps by them at one step, while the chain spreads
+  // them smoothly, so the keyframes and scans are matched without them (the uncorrected
+  // path) and the final chain's correction is interpolated on that.
+  double applied_x_m = 0.0, applied_y_m = 0.0;
+  std::vector<std::pair<double, double>> step_applied;
   const bool loop_trace = std::getenv("ICAM_REPLAY_LOOP_TRACE") != nullptr;
 
   const auto wall_start = std::chrono::steady_clock::now();
@@ -469,11 +478,14 @@ ReplayResult replay_offline(const CarmenLog& log, const ReplayOptions& o) {
                      (lm == &s.loop_match_x ? s.loop_x : s.loop_y) ? " CLOSED" : "");
       }
     }
+    if (s.loop_x || s.backcorrected_x) applied_x_m += s.correction_x_m;
+    if (s.loop_y || s.backcorrected_y) applied_y_m += s.correction_y_m;
     if (s.map_updated && o.slam.loop_closing && !slam->keyframes().empty() &&
         slam->keyframes().newest_seq() == created.size()) {
-      created.push_back({now_s, s.pose.x_m, s.pose.y_m});
+      created.push_back({now_s, s.pose.x_m - applied_x_m, s.pose.y_m - applied_y_m});
     }
     step_keyframe.push_back(created.empty() ? -1 : static_cast<long>(created.size()) - 1);
+    step_applied.emplace_back(applied_x_m, applied_y_m);
 
     ScanEstimate e;
     e.scan = i;
@@ -525,8 +537,8 @@ ReplayResult replay_offline(const CarmenLog& log, const ReplayOptions& o) {
         cx += t * (dx[ia + 1] - dx[ia]);
         cy += t * (dy[ia + 1] - dy[ia]);
       }
-      r.estimates[n].corrected_pose.x_m += cx;
-      r.estimates[n].corrected_pose.y_m += cy;
+      r.estimates[n].corrected_pose.x_m += cx - step_applied[n].first;
+      r.estimates[n].corrected_pose.y_m += cy - step_applied[n].second;
     }
     r.corrected = true;
   }
