@@ -23,27 +23,25 @@ const std::string kDir = std::string(ICAM_SHARED_DIR) + "/datasets/kuemmerle2009
 // Measured (README) + margin.
 // Without odometry: the scans' own turn (heading) and move (scan odometry, coasting 2 s over
 // scans that do not measure an axis) as the prior.
-constexpr double kAcesTransMax_m = 0.35;  // measured 0.320 (0.502 without coasting, 1.157 before scan odometry)
-constexpr double kAcesMedianMax_m = 0.060;  // measured 0.050 (0.054, 0.234)
+constexpr double kAcesTransMax_m = 0.34;  // measured 0.308 (0.320 without loop closing, 0.502 without coasting, 1.157 before scan odometry)
+constexpr double kAcesMedianMax_m = 0.060;  // measured 0.053 (0.050, 0.054, 0.234)
 constexpr double kAcesRotMax_deg = 1.5;  // measured 1.37 (3.70)
-// Loop closing on (`--param slam.loop_closing=1`, its firmware defaults, off by default): the
-// corrected keyframe trajectory (the benchmark's convention) and the poses as estimated at the
-// time. Since scan odometry coasts (0.320 m off) it closes 2 loops here and is worse than off;
-// with `slam.loop_search_m=8` it closes none (0.264 m). Guarded so it stays measured.
-constexpr double kAcesLoopCorrectedMax_m = 0.45;  // measured 0.416 (0.454 at 8 m before coasting)
-constexpr double kAcesLoopOnlineMax_m = 0.48;     // measured 0.449
-constexpr double kCsailTransMax_m = 2.3;  // measured 2.103 (1.993 without coasting, 2.532)
-constexpr double kCsailMedianMax_m = 0.045;  // measured 0.036 (0.037, 0.191)
+// Loop closing (on in real_log_options, 8 m search): the corrected keyframe trajectory (the
+// benchmark's convention) and the poses as estimated at the time. Without odometry it is
+// about neutral (0.320 m off), with odometry a gain on both logs (README, "Loop closing").
+constexpr double kAcesLoopOnlineMax_m = 0.37;     // measured 0.340
+constexpr double kCsailTransMax_m = 2.3;  // measured 2.097 (2.103 without loop closing, 1.993 without coasting, 2.532)
+constexpr double kCsailMedianMax_m = 0.045;  // measured 0.037 (0.036, 0.037, 0.191)
 constexpr double kCsailRotMax_deg = 9.0;  // measured 8.27 (16.62)
 // With odometry its yaw change is a vehicle-motion prediction (odometry_heading_as_motion).
-constexpr double kAcesOdoHeadingTransMax_m = 0.58;  // heading prior only: measured 0.538 (0.429 as continuity)
+constexpr double kAcesOdoHeadingTransMax_m = 0.43;  // heading prior only: measured 0.386 (0.538 without loop closing, 0.429 as continuity)
 constexpr double kAcesOdoRotMax_deg = 0.9;  // measured 0.82 (heading prior, with or without position prior)
-constexpr double kAcesOdoTransMax_m = 0.12;  // heading + position prior: measured 0.108
-constexpr double kAcesOdoMedianMax_m = 0.045;  // measured 0.037
+constexpr double kAcesOdoTransMax_m = 0.075;  // heading + position prior: measured 0.067 (0.108 without loop closing)
+constexpr double kAcesOdoMedianMax_m = 0.045;  // measured 0.036 (0.037)
 // MIT CSAIL with the odometry prior: read as continuity the heading re-locked onto other
 // wall families (rot 15.5°, 4.591 m); as vehicle motion it does not.
-constexpr double kCsailOdoTransMax_m = 1.65;  // measured 1.496
-constexpr double kCsailOdoMedianMax_m = 0.045;  // measured 0.039
+constexpr double kCsailOdoTransMax_m = 1.05;  // measured 0.950 (1.496 without loop closing)
+constexpr double kCsailOdoMedianMax_m = 0.045;  // measured 0.041 (0.039)
 constexpr double kCsailOdoRotMax_deg = 3.2;  // measured 2.78
 
 TEST(ReplayAces, WithoutOdometryStaysAtOrBelowTheMeasuredError) {
@@ -70,10 +68,9 @@ TEST(ReplayAces, WithoutOdometryStaysAtOrBelowTheMeasuredError) {
   EXPECT_LT(run.result.scan_odometry_coasted_x, run.result.scan_odometry_x / 5);
 }
 
-TEST(ReplayAces, WithLoopClosingTheCorrectedTrajectoryStaysAtOrBelowTheMeasuredError) {
-  ReplayOptions o = real_log_options();
-  EXPECT_FALSE(o.slam.loop_closing);  // off by default (README, "Loop closing")
-  set_param(o, "slam.loop_closing", 1);
+TEST(ReplayAces, WithLoopClosingTheCorrectedTrajectoryBeatsTheOnlineOne) {
+  const ReplayOptions o = real_log_options();
+  EXPECT_TRUE(o.slam.loop_closing);  // on for real logs (README, "Loop closing")
   const ReplayRun run = run_replay(kDir + "aces.from-bag.clf.gz", kDir + "aces.relations", o, false);
   ASSERT_TRUE(run.result.corrected);
   ASSERT_TRUE(run.score && run.score_online);
@@ -82,11 +79,32 @@ TEST(ReplayAces, WithLoopClosingTheCorrectedTrajectoryStaysAtOrBelowTheMeasuredE
   EXPECT_GT(run.result.lines_backcorrected, 0u);
   // The chain covers the whole log at its fixed capacity.
   EXPECT_GE(run.result.keyframes_thinned, 1u);
-  EXPECT_LE(*run.score->trans_error_mean_m, kAcesLoopCorrectedMax_m);
   EXPECT_LE(*run.score_online->trans_error_mean_m, kAcesLoopOnlineMax_m);
   // The back-correction improves on what the SLAM knew at the time.
   EXPECT_LT(*run.score->trans_error_mean_m, *run.score_online->trans_error_mean_m);
   EXPECT_DOUBLE_EQ(run.score->relations_covered, 1.0);
+}
+
+// With the logged odometry (the per-scan motion as good as it gets), loop closing is a clear
+// gain on both logs: the revisits' relations carry most of the mean, and the closures put them
+// right (ACES 0.108 -> 0.067 m, CSAIL 1.496 -> 0.950 m), the corrected trajectory at or below
+// the online one.
+TEST(ReplayRealLogs, WithOdometryLoopClosingIsAClearGainOnBothLogs) {
+  for (const char* name : {"aces", "mit-csail"}) {
+    const std::string log = kDir + name + (std::string(name) == "aces" ? ".from-bag.clf.gz" : ".clf.gz");
+    ReplayOptions on = real_log_options();
+    on.use_odometry = true;
+    ReplayOptions off = on;
+    set_param(off, "slam.loop_closing", 0);
+    const ReplayRun a = run_replay(log, kDir + name + ".relations", on, false);
+    const ReplayRun b = run_replay(log, kDir + name + ".relations", off, false);
+    ASSERT_TRUE(a.score && a.score->trans_error_mean_m && a.score_online && a.score_online->trans_error_mean_m) << name;
+    ASSERT_TRUE(b.score && b.score->trans_error_mean_m) << name;
+    EXPECT_GE(a.result.loops_closed, 2u) << name;
+    EXPECT_EQ(b.result.loops_closed, 0u) << name;
+    EXPECT_LT(*a.score->trans_error_mean_m, 0.75 * *b.score->trans_error_mean_m) << name;
+    EXPECT_LE(*a.score->trans_error_mean_m, *a.score_online->trans_error_mean_m) << name;
+  }
 }
 
 TEST(ReplayCsail, WithoutOdometryStaysAtOrBelowTheMeasuredError) {
