@@ -192,9 +192,9 @@ struct SlamParams {
 
   // --- 8. loop closing and back-correction (loop_closure.h, keyframes.h) ---
   // Off: no keyframes, no loop search, no back-correction (the paper's SLAM). Off on the
-  // board and in rig/replay's real_log_options for now: on ACES it is chaotic in its
-  // parameters and, at these defaults, worse than off (rig/replay/README.md "Loop closing");
-  // `--param slam.loop_closing=1` turns it on.
+  // board (the missions have not been flown with it); on in rig/replay's real_log_options
+  // (8 m search): with the logged odometry a gain on ACES and MIT CSAIL, without it about
+  // neutral and chaotic in its parameters (rig/replay/README.md "Loop closing").
   bool loop_closing = false;
   // Uncertainty gathered per second by an axis measured against the map [m/s], 0 .. 0.5
   // (an unmeasured axis gathers unmeasured_growth_mps): the back-correction gives each
@@ -224,7 +224,10 @@ struct SlamParams {
   // with a line of its own (one the winner leaves unexplained) always counts.
   bool loop_ignore_alias_rivals = true;
   // ... a correction within this many standard deviations of the drift the chain gathered
-  // since the old lines' keyframe (keyframes.h variances), 0 (off) .. 100 ...
+  // since the old lines' keyframe (keyframes.h variances), 0 (off) .. 100: a loop far beyond
+  // what the chain can have drifted is another place that looks alike (ACES with odometry:
+  // -3.5 m at 20 sigma). 5, not the textbook 3: the variances are a rough model (CSAIL's
+  // true closures with odometry are at 3.2 sigma) ...
   float loop_max_drift_sigmas = 5.0f;
   // ... and a correction of at least this [m], 0.02 .. 2 (smaller ones are the motion
   // estimate's business).
@@ -250,7 +253,7 @@ struct SlamParams {
   // pose on the old map there without a loop (a revisit within the normal search). On ACES
   // with odometry, without it a later loop bent the stretches of earlier revisits and the
   // corrected trajectory was worse than the online one (0.093 against 0.086 m); with it
-  // and 128 keyframes, better (0.076 against 0.080 m).
+  // 0.067 against 0.077 m (rig/replay/README.md "Loop closing").
   bool loop_pin_at_old_lines = true;
 };
 
