@@ -170,6 +170,18 @@ bool LoopTracker::confirm(const LoopMatch& m, const SlamParams& p) {
   return false;
 }
 
+AxisCorrection loop_correction(const LoopMatch& m, bool world_x, float now_var_m2, const KeyframeChain& keyframes,
+                               const ChainPins& pins) {
+  AxisCorrection c;
+  c.world_x = world_x;
+  c.correction_m = m.correction_m;
+  c.from_seq = pins.spread_from(world_x, m.anchor_seq);
+  // The shares are counted from the pinned end: the keyframes just after it move little.
+  c.from_var_m2 = keyframes.variance_at(c.from_seq, world_x);
+  c.now_var_m2 = now_var_m2;
+  return c;
+}
+
 uint16_t back_correct(const AxisCorrection& c, KeyframeChain& keyframes, LineMap& map) {
   uint16_t moved = 0;
   for (uint16_t i = 0; i < map.size(); ++i) {

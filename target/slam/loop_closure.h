@@ -110,6 +110,12 @@ class ChainPins {
   uint32_t y_seq_ = 0;
 };
 
+// The correction a confirmed loop applies to one axis: m.correction_m spread after the
+// newer of m.anchor_seq and the axis's last tie (pins), each keyframe by its share of the
+// variance gathered since that pinned end (now_var_m2: the variance at the current pose).
+AxisCorrection loop_correction(const LoopMatch& m, bool world_x, float now_var_m2, const KeyframeChain& keyframes,
+                               const ChainPins& pins);
+
 // Moves the keyframes and the map lines anchored after c.from_seq by their share of c
 // (keyframes.h); returns the map lines moved.
 uint16_t back_correct(const AxisCorrection& c, KeyframeChain& keyframes, LineMap& map);

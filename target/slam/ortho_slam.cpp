@@ -270,14 +270,8 @@ StepResult OrthoSlam::run_step(const Scan& scan, float yaw_rad, uint32_t now_ms,
       gate_by_drift(m, world_x, world_x ? var_x_m2_ : var_y_m2_, keyframes_, params_);
       (world_x ? r.loop_match_x : r.loop_match_y) = m;
       if (!(world_x ? loop_x_ : loop_y_).confirm(m, params_)) continue;
-      AxisCorrection c;
-      c.world_x = world_x;
-      c.correction_m = m.correction_m;
-      c.from_seq = m.anchor_seq;
-      // An earlier closure or old-line measurement of this axis tied the chain there.
-      c.from_seq = pins_.spread_from(world_x, c.from_seq);
-      c.from_var_m2 = keyframes_.variance_at(m.anchor_seq, world_x);
-      c.now_var_m2 = world_x ? var_x_m2_ : var_y_m2_;
+      // Pinned at the old lines' keyframe, or where this axis was last tied to the old map.
+      const AxisCorrection c = loop_correction(m, world_x, world_x ? var_x_m2_ : var_y_m2_, keyframes_, pins_);
       r.lines_backcorrected = static_cast<uint16_t>(r.lines_backcorrected + back_correct(c, keyframes_, map_));
       // The current pose is pinned to the old lines: it moves by all of it.
       if (world_x) {

@@ -23,25 +23,26 @@ const std::string kDir = std::string(ICAM_SHARED_DIR) + "/datasets/kuemmerle2009
 // Measured (README) + margin.
 // Without odometry: the scans' own turn (heading) and move (scan odometry, coasting 2 s over
 // scans that do not measure an axis) as the prior.
-constexpr double kAcesTransMax_m = 0.34;  // measured 0.308 (0.320 without loop closing, 0.502 without coasting, 1.157 before scan odometry)
-constexpr double kAcesMedianMax_m = 0.060;  // measured 0.053 (0.050, 0.054, 0.234)
+constexpr double kAcesTransMax_m = 0.31;  // measured 0.275 (0.320 without loop closing, 0.502 without coasting, 1.157 before scan odometry)
+constexpr double kAcesMedianMax_m = 0.060;  // measured 0.051 (0.050, 0.054, 0.234)
 constexpr double kAcesRotMax_deg = 1.5;  // measured 1.37 (3.70)
 // Loop closing (on in real_log_options, 8 m search): the corrected keyframe trajectory (the
 // benchmark's convention) and the poses as estimated at the time. Without odometry it is
-// about neutral (0.320 m off), with odometry a gain on both logs (README, "Loop closing").
-constexpr double kAcesLoopOnlineMax_m = 0.37;     // measured 0.340
+// chaotic in its parameters (0.16-0.45 m, 0.320 m off), with odometry a gain on both logs
+// (README, "Loop closing").
+constexpr double kAcesLoopOnlineMax_m = 0.40;     // measured 0.369
 constexpr double kCsailTransMax_m = 2.3;  // measured 2.097 (2.103 without loop closing, 1.993 without coasting, 2.532)
 constexpr double kCsailMedianMax_m = 0.045;  // measured 0.037 (0.036, 0.037, 0.191)
 constexpr double kCsailRotMax_deg = 9.0;  // measured 8.27 (16.62)
 // With odometry its yaw change is a vehicle-motion prediction (odometry_heading_as_motion).
-constexpr double kAcesOdoHeadingTransMax_m = 0.43;  // heading prior only: measured 0.386 (0.538 without loop closing, 0.429 as continuity)
+constexpr double kAcesOdoHeadingTransMax_m = 0.41;  // heading prior only: measured 0.371 (0.538 without loop closing, 0.429 as continuity)
 constexpr double kAcesOdoRotMax_deg = 0.9;  // measured 0.82 (heading prior, with or without position prior)
-constexpr double kAcesOdoTransMax_m = 0.075;  // heading + position prior: measured 0.067 (0.108 without loop closing)
+constexpr double kAcesOdoTransMax_m = 0.075;  // heading + position prior: measured 0.066 (0.108 without loop closing)
 constexpr double kAcesOdoMedianMax_m = 0.045;  // measured 0.036 (0.037)
 // MIT CSAIL with the odometry prior: read as continuity the heading re-locked onto other
 // wall families (rot 15.5°, 4.591 m); as vehicle motion it does not.
-constexpr double kCsailOdoTransMax_m = 1.05;  // measured 0.950 (1.496 without loop closing)
-constexpr double kCsailOdoMedianMax_m = 0.045;  // measured 0.041 (0.039)
+constexpr double kCsailOdoTransMax_m = 1.05;  // measured 0.954 (1.496 without loop closing)
+constexpr double kCsailOdoMedianMax_m = 0.045;  // measured 0.042 (0.039)
 constexpr double kCsailOdoRotMax_deg = 3.2;  // measured 2.78
 
 TEST(ReplayAces, WithoutOdometryStaysAtOrBelowTheMeasuredError) {
@@ -87,7 +88,7 @@ TEST(ReplayAces, WithLoopClosingTheCorrectedTrajectoryBeatsTheOnlineOne) {
 
 // With the logged odometry (the per-scan motion as good as it gets), loop closing is a clear
 // gain on both logs: the revisits' relations carry most of the mean, and the closures put them
-// right (ACES 0.108 -> 0.067 m, CSAIL 1.496 -> 0.950 m), the corrected trajectory at or below
+// right (ACES 0.108 -> 0.066 m, CSAIL 1.496 -> 0.954 m), the corrected trajectory at or below
 // the online one.
 TEST(ReplayRealLogs, WithOdometryLoopClosingIsAClearGainOnBothLogs) {
   for (const char* name : {"aces", "mit-csail"}) {

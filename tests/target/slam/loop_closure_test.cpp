@@ -160,8 +160,14 @@ TEST(SlamKeyframes, ALaterLoopIsSpreadOnlyAfterWhereTheAxisWasLastPutOnTheOldMap
     const float at5 = chain[5].x_m;
     EXPECT_NEAR(at10, 9.0f, 1e-4f);
     // The second loop; its own old lines are keyframe 3's.
-    const uint32_t from = pinned ? pins.spread_from(true, 3) : 3;
-    (void)back_correct(correction(chain, var, -0.5f, from), chain, map);
+    LoopMatch second;
+    second.found = true;
+    second.correction_m = -0.5f;
+    second.anchor_seq = 3;
+    const AxisCorrection c = loop_correction(second, true, var, chain, pinned ? pins : ChainPins{});
+    const uint32_t from = c.from_seq;
+    EXPECT_FLOAT_EQ(c.from_var_m2, chain.variance_at(from, true));  // the shares count from the pin
+    (void)back_correct(c, chain, map);
     EXPECT_NEAR(chain[24].x_m, 24.0f - 1.0f - 0.5f, 1e-4f);  // the current pose: pinned to the old lines
     if (pinned) {
       EXPECT_EQ(from, 15u);
