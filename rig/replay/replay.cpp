@@ -324,8 +324,8 @@ ReplayOptions real_log_options() {
   // Loop closing with back-correction (target/slam loop_closure.h), on here (off on the
   // board): with the corridor's opposite wall read as an alias, the chain pinned where the
   // pose was put on old lines, and the drift gate, it is a gain with odometry on both logs
-  // (ACES 0.108 -> 0.067 m, CSAIL 1.496 -> 0.950 m) and about neutral without (0.320 ->
-  // 0.308, 2.103 -> 2.097 m). The search is 8 m wide: real logs come back farther off than
+  // (ACES 0.108 -> 0.066 m, CSAIL 1.496 -> 0.954 m); without it chaotic in its parameters
+  // (ACES 0.16-0.45 m, 0.275 here, 0.320 off). The search is 8 m wide: real logs come back farther off than
   // a board's flight (5 m closes no CSAIL loop; 6-8 m close the same two; README "Loop
   // closing" has the landscape). `--param slam.loop_closing=0` for the SLAM without it.
   o.slam.loop_closing = true;

@@ -253,7 +253,7 @@ struct SlamParams {
   // pose on the old map there without a loop (a revisit within the normal search). On ACES
   // with odometry, without it a later loop bent the stretches of earlier revisits and the
   // corrected trajectory was worse than the online one (0.093 against 0.086 m); with it
-  // 0.067 against 0.077 m (rig/replay/README.md "Loop closing").
+  // 0.066 against 0.072 m (rig/replay/README.md "Loop closing").
   bool loop_pin_at_old_lines = true;
 };
 
