@@ -1,5 +1,6 @@
 // `benchrig replay LOG`: a real CARMEN laser log through the firmware's SLAM core, scored
 // against the Kümmerle et al. (2009) relations (rig/replay/README.md).
+#include <cmath>
 #include <cstring>
 #include <ctime>
 #include <iostream>
@@ -181,6 +182,16 @@ Command add_replay_command(CLI::App& app) {
                             << fixed(*s.trans_error_std_m, 3) << " m (median " << fixed(*s.trans_error_median_m, 3)
                             << " m), rot error " << fixed(*s.rot_error_mean_deg, 2) << " deg";
                 std::cout << "\n";
+                // The spans apart: the short relations are the motion estimate, the long the map.
+                for (const auto& b : s.by_span) {
+                  if (!b.trans_error_mean_m) continue;
+                  std::cout << "    span " << fixed(b.min_span_s, 0) << "-"
+                            << (std::isfinite(b.max_span_s) ? fixed(b.max_span_s, 0) : std::string("inf")) << " s: "
+                            << b.covered << " relations, trans error " << fixed(*b.trans_error_mean_m, 3)
+                            << " m (median " << fixed(*b.trans_error_median_m, 3) << " m, "
+                            << fixed(100.0 * b.share_of_trans_error, 0) << " % of the sum), rot error "
+                            << fixed(*b.rot_error_mean_deg, 2) << " deg\n";
+                }
               }
               if (run.score_interpolated && run.score_interpolated->trans_error_mean_m) {
                 const auto& s = *run.score_interpolated;

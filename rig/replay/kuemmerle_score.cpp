@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace rig::replay {
@@ -21,6 +22,48 @@ const Se2* pose_at(const std::vector<TimedPose>& poses, double t, double toleran
   }
   if (best == nullptr || std::abs(best->t_s - t) > tolerance) return nullptr;
   return &best->pose;
+}
+
+// The median of values (mean of the two middle ones for an even count); values is reordered.
+std::optional<double> median(std::vector<double>& values) {
+  if (values.empty()) return std::nullopt;
+  std::sort(values.begin(), values.end());
+  const std::size_t mid = values.size() / 2;
+  return values.size() % 2 == 1 ? values[mid] : 0.5 * (values[mid - 1] + values[mid]);
+}
+
+std::vector<SpanScore> score_spans(const std::vector<RelationError>& errors, const std::vector<double>& edges_s) {
+  std::vector<SpanScore> bins;
+  double lower_s = 0.0;
+  for (std::size_t k = 0; k <= edges_s.size(); ++k) {
+    SpanScore b;
+    b.min_span_s = lower_s;
+    b.max_span_s = k < edges_s.size() ? edges_s[k] : std::numeric_limits<double>::infinity();
+    lower_s = b.max_span_s;
+    bins.push_back(b);
+  }
+  double total_m = 0.0;
+  for (const RelationError& e : errors) total_m += e.trans_m;
+  for (SpanScore& b : bins) {
+    std::vector<double> trans;
+    double sum_m = 0.0, sum_rad = 0.0;
+    for (const RelationError& e : errors) {
+      // The first bin includes a zero span (a relation within one scan).
+      const bool above = e.span_s > b.min_span_s || (&b == &bins.front() && e.span_s >= b.min_span_s);
+      if (!above || e.span_s > b.max_span_s) continue;
+      trans.push_back(e.trans_m);
+      sum_m += e.trans_m;
+      sum_rad += e.rot_rad;
+    }
+    b.covered = trans.size();
+    if (trans.empty()) continue;
+    const double n = static_cast<double>(trans.size());
+    b.trans_error_mean_m = sum_m / n;
+    b.rot_error_mean_deg = sum_rad / n * kDegPerRad;
+    b.trans_error_median_m = median(trans);
+    b.share_of_trans_error = total_m > 0.0 ? sum_m / total_m : 0.0;
+  }
+  return bins;
 }
 
 }  // namespace
@@ -44,6 +87,7 @@ Score score_relations(const std::vector<TimedPose>& poses, const std::vector<Rel
     if (a == nullptr || b == nullptr) continue;
     RelationError e = relation_error(*a, *b, relations[i]);
     e.relation = i;
+    e.span_s = std::abs(relations[i].t2_s - relations[i].t1_s);
     s.errors.push_back(e);
   }
   s.covered = s.errors.size();
@@ -64,14 +108,13 @@ Score score_relations(const std::vector<TimedPose>& poses, const std::vector<Rel
   s.trans_error_max_m = mx;
   s.rot_error_mean_deg = mr * kDegPerRad;
   s.rot_error_std_deg = std::sqrt(std::max(0.0, sr2 / n - mr * mr)) * kDegPerRad;
-  // The median (mean of the two middle values for an even count): the mean is dominated by
-  // a few long relations after a heading slip, the median says how the typical one fares.
+  // The median: the mean is dominated by a few long relations after a drift or a heading
+  // slip, the median says how the typical one fares.
   std::vector<double> trans;
   trans.reserve(s.errors.size());
   for (const RelationError& e : s.errors) trans.push_back(e.trans_m);
-  std::sort(trans.begin(), trans.end());
-  const std::size_t mid = trans.size() / 2;
-  s.trans_error_median_m = trans.size() % 2 == 1 ? trans[mid] : 0.5 * (trans[mid - 1] + trans[mid]);
+  s.trans_error_median_m = median(trans);
+  s.by_span = score_spans(s.errors, options.span_edges_s);
   return s;
 }
 

@@ -25,12 +25,32 @@ struct TimedPose {
 struct ScoreOptions {
   // A relation time and a scan time are the same instant when closer than this [s], > 0.
   double match_tolerance_s = 1e-4;
+  // The relations' spans (t2 - t1) are also scored in bins up to each of these [s],
+  // ascending, and one bin beyond the last: the short relations say how good the motion
+  // estimate is, the long ones (revisits) how consistent the map is, and the mean mixes both
+  // in the proportion the dataset happens to hold (ACES: 1,160 of 1,279 relations span
+  // <= 2 s, but the 94 over 20 s carry most of the mean).
+  std::vector<double> span_edges_s = {2.0, 20.0};
 };
 
 struct RelationError {
   std::size_t relation = 0;  // index into the relations
+  double span_s = 0.0;       // t2 - t1
   double trans_m = 0.0;
   double rot_rad = 0.0;
+};
+
+// The relations whose span lies in (min_span_s, max_span_s] (max infinite for the last bin).
+struct SpanScore {
+  double min_span_s = 0.0;
+  double max_span_s = 0.0;
+  std::size_t covered = 0;
+  // Over the bin's covered relations; empty when none is.
+  std::optional<double> trans_error_mean_m;
+  std::optional<double> trans_error_median_m;
+  std::optional<double> rot_error_mean_deg;
+  // The bin's share of the summed translational error of all covered relations, 0..1.
+  double share_of_trans_error = 0.0;
 };
 
 struct Score {
@@ -45,6 +65,7 @@ struct Score {
   std::optional<double> rot_error_mean_deg;
   std::optional<double> rot_error_std_deg;
   std::vector<RelationError> errors;  // one per covered relation, in relation order
+  std::vector<SpanScore> by_span;     // ScoreOptions::span_edges_s's bins, shortest first
 };
 
 // The error of one relation with both estimates known.

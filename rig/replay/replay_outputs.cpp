@@ -27,6 +27,22 @@ Json errors_json(const std::vector<LogError>& errors) {
   return Json{{"count", errors.size()}, {"first", list}};
 }
 
+// A bin's edge for the report: seconds, or null for the open end.
+Json edge(double s) { return std::isfinite(s) ? Json(s) : Json(nullptr); }
+
+Json spans_json(const Score& s) {
+  Json bins = Json::array();
+  for (const SpanScore& b : s.by_span)
+    bins.push_back(Json{{"min_span_s", edge(b.min_span_s)},
+                        {"max_span_s", edge(b.max_span_s)},
+                        {"relations_scored", b.covered},
+                        {"trans_error_mean_m", opt(b.trans_error_mean_m)},
+                        {"trans_error_median_m", opt(b.trans_error_median_m)},
+                        {"rot_error_mean_deg", opt(b.rot_error_mean_deg)},
+                        {"share_of_trans_error", b.share_of_trans_error}});
+  return bins;
+}
+
 std::string num(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%.3f", v);
@@ -54,7 +70,8 @@ ReplayRun run_replay(const std::string& log_file, const std::optional<std::strin
   std::vector<Relation> relations;
   if (relations_file) {
     RelationsFile rf = parse_relations(read_maybe_gzipped(*relations_file));
-    relations = std::move(rf.relations);
+    relations = rf.relations;
+    run.relations = std::move(rf.relations);
     run.relation_errors = std::move(rf.errors);
   }
   run.through_wire = static_cast<bool>(replayer);
@@ -110,6 +127,7 @@ Json replay_report_json(const ReplayRun& run) {
   metrics["rot_error_std_deg"] = s ? opt(s->rot_error_std_deg) : Json(nullptr);
   metrics["relations"] = s ? Json(s->relations) : Json(nullptr);
   metrics["relations_scored"] = s ? Json(s->covered) : Json(nullptr);
+  metrics["by_span"] = s ? spans_json(*s) : Json(nullptr);
   metrics["scored_trajectory"] = run.result.corrected ? "corrected: the final keyframe chain after loop closing" : "online: each pose as estimated at its scan";
   if (run.score_online) {
     const Score& so = *run.score_online;
@@ -300,6 +318,18 @@ void write_replay_outputs(const std::filesystem::path& folder, const ReplayRun& 
     csv << line;
   }
   rig::report::write_file_atomically(folder / "path.csv", csv.str());
+
+  if (!run.score) return;
+  // Each scored relation's error (the scored trajectory's), to find where a run goes wrong.
+  std::ostringstream rel;
+  rel << "relation,t1_s,t2_s,span_s,trans_error_m,rot_error_deg\n";
+  for (const RelationError& e : run.score->errors) {
+    const Relation& q = run.relations.at(e.relation);
+    std::snprintf(line, sizeof line, "%zu,%.6f,%.6f,%.3f,%.4f,%.4f\n", e.relation, q.t1_s, q.t2_s, e.span_s, e.trans_m,
+                  e.rot_rad * kDegPerRad);
+    rel << line;
+  }
+  rig::report::write_file_atomically(folder / "relations.csv", rel.str());
 }
 
 }  // namespace rig::replay

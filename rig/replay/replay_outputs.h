@@ -5,6 +5,7 @@
 //                rig/report's map.svg writer; no floor plan (real buildings have none here);
 //                the reference path, when the log carries one, as the "true path"
 //   path.csv     the estimated pose of every scan (t_s, x_m, y_m, yaw_rad, flags)
+//   relations.csv with relations: each scored relation's span and errors
 #pragma once
 
 #include <filesystem>
@@ -34,6 +35,7 @@ struct ReplayRun {
   std::optional<Score> score_interpolated;
   // With loop closing (offline): the poses as estimated at the time; `score` is the corrected trajectory's.
   std::optional<Score> score_online;
+  std::vector<Relation> relations;                // as read (Score::errors index them)
   std::vector<LogError> relation_errors;
   std::optional<ReferenceComparison> reference;   // with corrected poses
   std::vector<Se2> reference_path;                // in the estimate's frame (for the figure)
@@ -53,7 +55,7 @@ nlohmann::ordered_json replay_report_json(const ReplayRun& run);
 ReplayRun run_replay(const std::string& log_file, const std::optional<std::string>& relations_file,
                      const ReplayOptions& options, bool corrected_poses, const Replayer& replayer = {});
 
-// Writes report.json, map.svg and path.csv into folder (created if missing).
+// Writes report.json, map.svg, path.csv (and relations.csv) into folder (created if missing).
 void write_replay_outputs(const std::filesystem::path& folder, const ReplayRun& run);
 
 // The reference poses moved into the estimate's frame so their first poses coincide.

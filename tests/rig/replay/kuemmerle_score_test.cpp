@@ -86,5 +86,40 @@ TEST(KuemmerleScore, TimesMatchWithinTheToleranceOrTheRelationIsNotCovered) {
   EXPECT_FALSE(none.trans_error_mean_m.has_value());
 }
 
+TEST(KuemmerleScore, SpansAreScoredInTheirBins) {
+  // The estimate stands still at x = 0 from t = 0 to 100 s; the truth says it moved: spans of
+  // 1 s (0.1 m and 0.3 m off), 2 s (on the first bin's edge, 0.2 m), 10 s (1 m) and 60 s (4 m).
+  std::vector<TimedPose> poses;
+  for (int t = 0; t <= 100; ++t) poses.push_back({static_cast<double>(t), {0, 0, 0}});
+  const std::vector<Relation> rels = {rel(0, 1, 0.1, 0, 0), rel(5, 6, 0.3, 0, 0), rel(10, 12, 0.2, 0, 0),
+                                      rel(20, 30, 1.0, 0, 0), rel(30, 90, 0.0, 4.0, 0)};
+  const Score s = score_relations(poses, rels);  // edges 2 s and 20 s
+  ASSERT_EQ(s.by_span.size(), 3u);
+  const SpanScore& short_ = s.by_span[0];
+  EXPECT_DOUBLE_EQ(short_.min_span_s, 0.0);
+  EXPECT_DOUBLE_EQ(short_.max_span_s, 2.0);
+  EXPECT_EQ(short_.covered, 3u);
+  EXPECT_NEAR(*short_.trans_error_mean_m, 0.2, 1e-12);
+  EXPECT_NEAR(*short_.trans_error_median_m, 0.2, 1e-12);
+  EXPECT_NEAR(short_.share_of_trans_error, 0.6 / 5.6, 1e-12);
+  EXPECT_EQ(s.by_span[1].covered, 1u);
+  EXPECT_NEAR(*s.by_span[1].trans_error_mean_m, 1.0, 1e-12);
+  EXPECT_EQ(s.by_span[2].covered, 1u);
+  EXPECT_TRUE(std::isinf(s.by_span[2].max_span_s));
+  EXPECT_NEAR(*s.by_span[2].trans_error_mean_m, 4.0, 1e-12);
+  EXPECT_NEAR(s.by_span[2].share_of_trans_error, 4.0 / 5.6, 1e-12);
+  EXPECT_NEAR(s.errors[4].span_s, 60.0, 1e-12);
+  // Other edges; a bin with no relation has no errors and no share.
+  ScoreOptions o;
+  o.span_edges_s = {0.5, 100.0, 1000.0};
+  const Score t = score_relations(poses, rels, o);
+  ASSERT_EQ(t.by_span.size(), 4u);
+  EXPECT_EQ(t.by_span[0].covered, 0u);
+  EXPECT_FALSE(t.by_span[0].trans_error_mean_m.has_value());
+  EXPECT_DOUBLE_EQ(t.by_span[0].share_of_trans_error, 0.0);
+  EXPECT_EQ(t.by_span[1].covered, 5u);
+  EXPECT_EQ(t.by_span[3].covered, 0u);
+}
+
 }  // namespace
 }  // namespace rig::replay

@@ -195,6 +195,23 @@ TEST(ReplayAces, WritesTheReportWithTheContractedMetrics) {
   EXPECT_EQ(m.at("slam_steps").get<int>(), 7374);
   EXPECT_EQ(m.at("map_lines").get<std::size_t>(), run.result.map.size());
   EXPECT_TRUE(m.at("run_time_s").is_number());
+  // The spans apart: every scored relation in one bin, the shares summing to one.
+  const auto& bins = m.at("by_span");
+  ASSERT_EQ(bins.size(), 3u);
+  std::size_t in_bins = 0;
+  double shares = 0.0;
+  for (const auto& b : bins) {
+    in_bins += b.at("relations_scored").get<std::size_t>();
+    shares += b.at("share_of_trans_error").get<double>();
+  }
+  EXPECT_EQ(in_bins, run.score->covered);
+  EXPECT_NEAR(shares, 1.0, 1e-9);
+  EXPECT_TRUE(bins.back().at("max_span_s").is_null());
+  // One row per scored relation, after the header.
+  std::ifstream rel(dir / "relations.csv");
+  std::size_t rows = 0;
+  for (std::string row; std::getline(rel, row);) ++rows;
+  EXPECT_EQ(rows, run.score->covered + 1);
   std::ifstream svg(dir / "map.svg");
   const std::string text((std::istreambuf_iterator<char>(svg)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("id=\"map\""), std::string::npos);
