@@ -161,6 +161,8 @@ void NavFaults::write(Writer& w) const {
   w.u16(quadlink_dropped);
   w.u16(quadlink_gaps);
   w.u8(flags);
+  w.u16(stop_timeouts);
+  w.u16(unmatched_poses);
 }
 bool NavFaults::read(ByteView p) {
   Reader r(p);
@@ -175,13 +177,16 @@ bool NavFaults::read(ByteView p) {
   quadlink_dropped = r.u16();
   quadlink_gaps = r.u16();
   flags = r.u8();
+  stop_timeouts = r.u16();
+  unmatched_poses = r.u16();
   return r.done() && battery_mv <= kBatteryMvMax && (flags & ~kNavFaultFlagsMask) == 0;
 }
 bool NavFaults::operator==(const NavFaults& o) const {
   return stamp_ms == o.stamp_ms && baro_stuck == o.baro_stuck && battery_low == o.battery_low &&
          battery_critical == o.battery_critical && pilot_take_overs == o.pilot_take_overs &&
          pilot_manual_ds == o.pilot_manual_ds && battery_mv == o.battery_mv && quadlink_crc == o.quadlink_crc &&
-         quadlink_dropped == o.quadlink_dropped && quadlink_gaps == o.quadlink_gaps && flags == o.flags;
+         quadlink_dropped == o.quadlink_dropped && quadlink_gaps == o.quadlink_gaps && flags == o.flags &&
+         stop_timeouts == o.stop_timeouts && unmatched_poses == o.unmatched_poses;
 }
 
 }  // namespace icam::boardlink

@@ -1,4 +1,4 @@
-// The board link between the SLAM board and the nav board (version 2). Spec: README.md here.
+// The board link between the SLAM board and the nav board (version 4, kVersion). Spec: README.md here.
 #pragma once
 #include <stddef.h>
 #include <stdint.h>
@@ -10,7 +10,7 @@
 namespace icam::boardlink {
 
 constexpr framing::LinkId kLink = framing::LinkId::kBoardLink;
-constexpr uint8_t kVersion = 3;  // 2: Walls.opening_ahead_mm is signed; 3: measured axes, nav velocity
+constexpr uint8_t kVersion = 4;  // 2: Walls.opening_ahead_mm is signed; 3: measured axes, nav velocity; 4: NavFaults' flight counters
 constexpr uint32_t kBitRate = 115200;  // 8N1: 11520 bytes/s
 
 constexpr uint8_t kSourceSlamBoard = 0x02;
@@ -148,7 +148,7 @@ struct NavState {  // nav -> SLAM, 5 Hz
 // power-up, each saturating at 65535.
 struct NavFaults {
   static constexpr uint8_t kId = 0x22;
-  static constexpr uint8_t kMaxLength = 23;
+  static constexpr uint8_t kMaxLength = 27;
   uint32_t stamp_ms = 0;
   uint16_t baro_stuck = 0;         // episodes of frozen barometer readings
   uint16_t battery_low = 0;        // episodes below the low level
@@ -160,6 +160,9 @@ struct NavFaults {
   uint16_t quadlink_dropped = 0;   // quad link bytes outside good frames
   uint16_t quadlink_gaps = 0;      // skips of the vehicle's sequence numbers
   uint8_t flags = 0;               // kNavFault* bits
+  // version 4: what the nav board's own flight logic counted
+  uint16_t stop_timeouts = 0;      // stops before a turn that never settled (the turn started anyway)
+  uint16_t unmatched_poses = 0;    // poses older than the velocity estimator's window (not used)
   void write(framing::Writer& w) const;
   bool read(ByteView payload);
   bool operator==(const NavFaults&) const;

@@ -258,7 +258,8 @@ const char* const kFaultNames[kFaultCount] = {
     "uart_tx_overruns",   "slam_overruns",         "map_full",           "watchdog_resets",
     "laser_stamp_jumps",  "laser_repeated_stamps", "laser_frozen_scans", "laser_repaired_scans",
     "vehicle_yaw_jumps",  "baro_stuck",            "battery_low",        "battery_critical",
-    "pilot_take_overs",   "pilot_manual_ds",
+    "pilot_take_overs",   "pilot_manual_ds",       "stop_timeouts",      "unmatched_poses",
+    "map_seen_through",
 };
 }  // namespace
 

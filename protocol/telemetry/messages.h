@@ -1,4 +1,4 @@
-// The telemetry link to the ground station (version 1). Specification: README.md here.
+// The telemetry link to the ground station (version 4, kVersion). Specification: README.md here.
 #pragma once
 #include <stddef.h>
 #include <stdint.h>
@@ -12,7 +12,7 @@
 namespace icam::telemetry {
 
 constexpr framing::LinkId kLink = framing::LinkId::kTelemetry;
-constexpr uint8_t kVersion = 3;  // 3: FaultCounters has 22 counters (2: 17, 1: 12)
+constexpr uint8_t kVersion = 4;  // 4: FaultCounters has 25 counters (3: 22, 2: 17, 1: 12)
 constexpr uint32_t kBitRate = 115200;  // 8N1 to the WLAN module's serial bridge
 
 constexpr uint8_t kSourceSlamBoard = 0x02;
@@ -58,6 +58,10 @@ enum class Fault : uint8_t {
   kBatteryCritical,     // times the critical battery level ended the mission
   kPilotTakeOvers,      // times the pilot took the sticks during a mission
   kPilotManualTime,     // 0.1 s: time the pilot flew, summed
+  // version 4: what the boards' own flight and mapping logic counted
+  kStopTimeouts,        // nav: stops before a turn that never settled (turned anyway)
+  kUnmatchedPoses,      // nav: poses older than the velocity estimator's window (not used)
+  kMapSeenThrough,      // SLAM: map lines removed because the laser saw through them at altitude
   kCount
 };
 constexpr size_t kFaultCount = static_cast<size_t>(Fault::kCount);

@@ -51,6 +51,8 @@ std::vector<NamedMetric> metric_table(const RunMetrics& r) {
       {"real_time_factor", K::real, r.real_time_factor},
       {"slam_steps", K::integer, i(r.slam_steps)},
       {"slam_step_us_max", K::real, r.slam_step_us_max},
+      {"stop_timeouts", K::integer, i(r.stop_timeouts)},
+      {"map_lines_seen_through", K::integer, i(r.map_lines_seen_through)},
   };
 }
 

@@ -53,6 +53,10 @@ struct RunMetrics {
   double real_time_factor = kNoValue;  // sim_time_s / wall_time_s
   std::int64_t slam_steps = 0;
   double slam_step_us_max = kNoValue;
+  // From the SLAM board's last FaultCounters telemetry (it forwards the nav board's): stops
+  // before a turn that never settled, and map lines the see-through check removed.
+  std::int64_t stop_timeouts = 0;
+  std::int64_t map_lines_seen_through = 0;
 };
 
 void set_map_metrics(RunMetrics& run, const MapMetrics& map);

@@ -699,6 +699,14 @@ int Mission::finish() {
   r.metrics.slam_steps = slam_steps_;
   r.metrics.slam_step_us_max = slam_steps_ > 0 ? slam_step_us_max_ : report::kNoValue;
   {
+    const auto& fcs = ground_->fault_counters();
+    const auto slam_board = fcs.find(icam::telemetry::kSourceSlamBoard);
+    if (slam_board != fcs.end()) {
+      r.metrics.stop_timeouts = slam_board->second[icam::telemetry::Fault::kStopTimeouts];
+      r.metrics.map_lines_seen_through = slam_board->second[icam::telemetry::Fault::kMapSeenThrough];
+    }
+  }
+  {
     report::WireStats w{"laser", laser_wire_->stats().bytes_to_board, laser_wire_->stats().bytes_from_board};
     const auto& cc = hokuyo_->command_counters();
     w.frames_good = cc.commands;

@@ -129,6 +129,8 @@ void NavBoard::send_nav_faults(uint32_t now_ms) {
   f.quadlink_crc = saturate16(q.crc_errors);
   f.quadlink_dropped = saturate16(q.bytes_dropped);
   f.quadlink_gaps = saturate16(q.sequence_gaps);
+  f.stop_timeouts = saturate16(autopilot_.follower().stop_timeouts());
+  f.unmatched_poses = saturate16(autopilot_.controller().horizontal().velocity().unmatched_poses());
   f.flags = static_cast<uint8_t>((health_.baro_stuck() ? boardlink::kNavFaultBaroStuck : 0) |
                                  (health_.battery_low() ? boardlink::kNavFaultBatteryLow : 0) |
                                  (health_.battery_critical() ? boardlink::kNavFaultBatteryCritical : 0) |

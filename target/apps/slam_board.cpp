@@ -187,6 +187,7 @@ void SlamBoard::process_scan(uint32_t now_ms) {
   have_scan_stamp_ = true;
   const uint32_t t1_us = clock_.profile_us();
   ++scans_used_;
+  lines_seen_through_ += result.lines_pruned;
   if (result.map_updated) {
     mapped_once_ = true;
     last_map_ms_ = now_ms;
@@ -350,6 +351,9 @@ void SlamBoard::send_periodic(uint32_t now_ms) {
     fc[telemetry::Fault::kBatteryCritical] = nav_faults_.battery_critical;
     fc[telemetry::Fault::kPilotTakeOvers] = nav_faults_.pilot_take_overs;
     fc[telemetry::Fault::kPilotManualTime] = nav_faults_.pilot_manual_ds;
+    fc[telemetry::Fault::kStopTimeouts] = nav_faults_.stop_timeouts;
+    fc[telemetry::Fault::kUnmatchedPoses] = nav_faults_.unmatched_poses;
+    fc[telemetry::Fault::kMapSeenThrough] = saturate16(lines_seen_through_);
     telemetry_.send(fc);
   }
 }

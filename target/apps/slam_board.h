@@ -86,6 +86,8 @@ class SlamBoard final : private boardlink::Handler {
   const drivers::ScipClient& laser() const { return laser_; }
   const ScanHealth& scan_health() const { return scan_health_; }
   uint32_t slam_steps() const { return slam_steps_; }
+  // Map lines the see-through check removed (confirm_map_at_flight_altitude), since power-up.
+  uint32_t lines_seen_through() const { return lines_seen_through_; }
   // IMU yaw changes between scans too fast for a turn, kept out of the heading prediction.
   uint32_t vehicle_yaw_jumps() const { return vehicle_yaw_.jumps(); }
   uint32_t map_revision() const { return map_publisher_.revision(); }
@@ -141,6 +143,7 @@ class SlamBoard final : private boardlink::Handler {
   uint8_t heading_quality_ = 0;
   VehicleYawGate vehicle_yaw_;  // the IMU yaw changes between scans, jumps kept out
   uint32_t scans_used_ = 0;
+  uint32_t lines_seen_through_ = 0;  // map lines removed by the see-through check (telemetry)
 };
 
 }  // namespace icam::apps

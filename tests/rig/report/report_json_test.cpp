@@ -45,7 +45,9 @@ TEST(ReportJson, MetricsHaveExactlyTheContractedKeysInOrder) {
                                           "wall_time_s",
                                           "real_time_factor",
                                           "slam_steps",
-                                          "slam_step_us_max"};
+                                          "slam_step_us_max",
+                                          "stop_timeouts",
+                                          "map_lines_seen_through"};
   std::vector<std::string> keys;
   for (const auto& [k, v] : j.at("metrics").items()) keys.push_back(k);
   EXPECT_EQ(keys, expected);

@@ -34,19 +34,19 @@ VECTORS = {
         frame(1, 1, 2, 0, 0x20, struct.pack("<IhhhhB", 2000, 16384, -32767, 3277, 0, 1)),
     ],
     "protocol/boardlink/README.md": [
-        # version 3 (Pose: measured-axis flags; NavState: the nav board's velocity)
-        frame(2, 3, 2, 9, 0x10, struct.pack("<IiihhhBB", 5000, 2500, -1200, -785, 300, -40, 87, 0x0B)),
-        frame(2, 3, 3, 0, 0x20, struct.pack("<IBBihBhh", 5200, 4, 1, 1800, 12, 0x0D, 250, -30)),
-        frame(2, 3, 2, 10, 0x11, struct.pack("<IHHHHhB", 5000, 1480, 0, 2210, 4000, -350, 0x0D)),
-        # NavFaults (added in version 2; unchanged in version 3)
-        frame(2, 3, 3, 4, 0x22, struct.pack("<I9HB", 41000, 1, 2, 1, 1, 12, 9874, 3, 17, 2, 0x06)),
+        # version 4 (3: Pose's measured-axis flags, NavState's velocity; 4: NavFaults' flight counters)
+        frame(2, 4, 2, 9, 0x10, struct.pack("<IiihhhBB", 5000, 2500, -1200, -785, 300, -40, 87, 0x0B)),
+        frame(2, 4, 3, 0, 0x20, struct.pack("<IBBihBhh", 5200, 4, 1, 1800, 12, 0x0D, 250, -30)),
+        frame(2, 4, 2, 10, 0x11, struct.pack("<IHHHHhB", 5000, 1480, 0, 2210, 4000, -350, 0x0D)),
+        # NavFaults (added in version 2; stop timeouts and unmatched poses in version 4)
+        frame(2, 4, 3, 4, 0x22, struct.pack("<I9HBHH", 41000, 1, 2, 1, 1, 12, 9874, 3, 17, 2, 0x06, 3, 5)),
     ],
     "protocol/telemetry/README.md": [
-        # version 3 (FaultCounters: 22 counters)
-        frame(3, 3, 2, 0, 0x20, struct.pack("<IB", 42, 1) + map_line(7, 1, -2000, 500, 4500, 37)),
-        frame(3, 3, 3, 1, 0x40, struct.pack("<IB", 1234, 2) + b"heading lost"),
-        frame(3, 3, 2, 5, 0x41, struct.pack("<I22H", 60000, 19, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 2, 20, 40, 131, 1,
-                                            1, 2, 1, 1, 12)),
+        # version 4 (FaultCounters: 25 counters)
+        frame(3, 4, 2, 0, 0x20, struct.pack("<IB", 42, 1) + map_line(7, 1, -2000, 500, 4500, 37)),
+        frame(3, 4, 3, 1, 0x40, struct.pack("<IB", 1234, 2) + b"heading lost"),
+        frame(3, 4, 2, 5, 0x41, struct.pack("<I25H", 60000, 19, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 2, 20, 40, 131, 1,
+                                            1, 2, 1, 1, 12, 3, 5, 2)),
     ],
     "protocol/lockstep/README.md": [
         frame(4, 1, 1, 3, 0x10, struct.pack("<QBQQQ", 1250000, 3, 4096, 620, 0)),
