@@ -116,7 +116,8 @@ Command add_replay_command(CLI::App& app) {
             }
             // The tables' own range checks, so an override outside them is refused by name.
             for (const icam::control::ParamIssue issue :
-                 {icam::slam::check(o.slam), icam::heading::check(o.heading), icam::slam::check(o.scan_translation)}) {
+                 {icam::slam::check(o.slam), icam::heading::check(o.heading), icam::slam::check(o.scan_translation),
+                  icam::slam::check(o.scan_icp)}) {
               if (!issue.ok()) {
                 std::cerr << "benchrig replay: parameter " << issue.field << " is out of its range (see its table)\n";
                 return kBadInput;

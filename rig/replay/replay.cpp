@@ -41,6 +41,30 @@ icam::slam::MotionPrior odometry_prior(const LogPose& from, const LogPose& to, f
                                  static_cast<float>(s * fwd_m + c * left_m)};
 }
 
+// ScanIcpParams by name ("scan_icp.NAME"; *_rad fields as *_deg, in degrees).
+struct IcpEntry {
+  const char* name;
+  float* (*field)(icam::slam::ScanIcpParams&);
+  uint16_t* (*count)(icam::slam::ScanIcpParams&);
+  uint8_t* (*small)(icam::slam::ScanIcpParams&);
+  bool degrees;
+};
+#define ICAM_ICP_F(f) {"scan_icp." #f, [](icam::slam::ScanIcpParams& p) { return &p.f; }, nullptr, nullptr, false}
+#define ICAM_ICP_DEG(n, f) {"scan_icp." n, [](icam::slam::ScanIcpParams& p) { return &p.f; }, nullptr, nullptr, true}
+#define ICAM_ICP_N(f) {"scan_icp." #f, nullptr, [](icam::slam::ScanIcpParams& p) { return &p.f; }, nullptr, false}
+#define ICAM_ICP_U8(f) {"scan_icp." #f, nullptr, nullptr, [](icam::slam::ScanIcpParams& p) { return &p.f; }, false}
+const IcpEntry kIcpParams[] = {
+    ICAM_ICP_F(max_range_m), ICAM_ICP_U8(normal_beams), ICAM_ICP_F(neighbour_gap_m),
+    ICAM_ICP_DEG("grazing_incidence_deg", grazing_incidence_rad), ICAM_ICP_F(max_line_rms_m),
+    ICAM_ICP_U8(search_beams), ICAM_ICP_F(gate_start_m), ICAM_ICP_F(gate_end_m), ICAM_ICP_F(gate_shrink),
+    ICAM_ICP_F(max_pair_m), ICAM_ICP_DEG("max_normal_angle_deg", max_normal_angle_rad), ICAM_ICP_F(robust_scale_m),
+    ICAM_ICP_U8(max_iterations), ICAM_ICP_F(translation_prior_points), ICAM_ICP_F(rotation_prior_points_per_rad2),
+    ICAM_ICP_DEG("max_rotation_deg", max_rotation_rad), ICAM_ICP_F(min_axis_information), ICAM_ICP_N(min_matches),
+    ICAM_ICP_F(min_match_share), ICAM_ICP_F(max_speed_mps), ICAM_ICP_F(search_margin_m),
+    ICAM_ICP_F(keyframe_distance_m), ICAM_ICP_DEG("keyframe_turn_deg", keyframe_turn_rad),
+    ICAM_ICP_F(keyframe_match_share), ICAM_ICP_F(coast_s),
+};
+
 struct ParamEntry {
   const char* name;
   float* (*slam_field)(icam::slam::SlamParams&);
@@ -189,6 +213,21 @@ void set_param(ReplayOptions& o, const std::string& name, double value) {
     o.scan_translation.max_range_m = static_cast<float>(value);
     return;
   }
+  if (name == "scan_odometry.method") {
+    if (value != 0.0 && value != 1.0)
+      throw std::invalid_argument("scan_odometry.method: 0 (histograms) or 1 (ICP), not " + std::to_string(value));
+    o.scan_odometry_method = value == 0.0 ? ReplayOptions::ScanOdometryMethod::kHistogram
+                                          : ReplayOptions::ScanOdometryMethod::kIcp;
+    return;
+  }
+  for (const IcpEntry& e : kIcpParams) {
+    if (name != e.name) continue;
+    const double v = e.degrees ? value * M_PI / 180.0 : value;
+    if (e.field) *e.field(o.scan_icp) = static_cast<float>(v);
+    if (e.count) *e.count(o.scan_icp) = static_cast<uint16_t>(std::clamp(v, 0.0, 65535.0));
+    if (e.small) *e.small(o.scan_icp) = static_cast<uint8_t>(std::clamp(v, 0.0, 255.0));
+    return;
+  }
   if (name == "heading_rate_horizon_s") {
     o.heading_rate_horizon_s = value;
     return;
@@ -234,7 +273,16 @@ double get_param(const ReplayOptions& o, const std::string& name) {
   if (name == "odometry_heading_as_motion") return o.odometry_heading_as_motion ? 1.0 : 0.0;
   if (name == "heading.track_rotation") return o.heading.track_rotation ? 1.0 : 0.0;
   if (name == "prediction") return o.slam.prediction == icam::slam::Prediction::kZeroMotion ? 0.0 : 1.0;
-  ReplayOptions copy = o;  // the table's accessors take a mutable struct
+  if (name == "scan_odometry.method") return static_cast<double>(o.scan_odometry_method);
+  ReplayOptions copy = o;  // the tables' accessors take a mutable struct
+  for (const IcpEntry& e : kIcpParams) {
+    if (name != e.name) continue;
+    double v = 0.0;
+    if (e.field) v = *e.field(copy.scan_icp);
+    if (e.count) v = *e.count(copy.scan_icp);
+    if (e.small) v = *e.small(copy.scan_icp);
+    return e.degrees ? v * 180.0 / M_PI : v;
+  }  // the table's accessors take a mutable struct
   for (const ParamEntry& e : kParams) {
     if (name != e.name) continue;
     double v = 0.0;
@@ -255,7 +303,8 @@ std::vector<std::string> param_names() {
                                 "scan_odometry.grazing_incidence_deg", "scan_odometry.neighbour_points",
                                 "scan_odometry.count_isolated", "scan_odometry.coast_s",
                                 "scan_odometry.collinear_ratio", "odometry_heading_as_motion",
-                                "heading.track_rotation"};
+                                "heading.track_rotation", "scan_odometry.method"};
+  for (const IcpEntry& e : kIcpParams) out.push_back(e.name);
   for (const ParamEntry& e : kParams) out.push_back(e.name);
   return out;
 }
@@ -264,7 +313,7 @@ bool replay_only_param(const std::string& name) {
   static const char* const kReplayOnly[] = {"heading_rate_gain", "heading_rate_decay", "map_period_s",
                                             "heading_rate_horizon_s", "track_rotation", "scan_odometry",
                                             "odometry_heading_as_motion"};
-  if (name.rfind("scan_odometry.", 0) == 0) return true;
+  if (name.rfind("scan_odometry.", 0) == 0 || name.rfind("scan_icp.", 0) == 0) return true;
   return std::find(std::begin(kReplayOnly), std::end(kReplayOnly), name) != std::end(kReplayOnly);
 }
 
@@ -366,6 +415,8 @@ ReplayResult replay_offline(const CarmenLog& log, const ReplayOptions& o) {
   auto heading = std::make_unique<icam::heading::StandaloneHeadingEstimator<>>(heading_params);
   auto slam = std::make_unique<icam::slam::StandaloneOrthoSlam<>>(o.slam);
   auto translation = std::make_unique<icam::slam::StandaloneScanTranslationTracker<>>(o.scan_translation);
+  auto icp = std::make_unique<icam::slam::StandaloneScanIcpTracker<>>(o.scan_icp);
+  const bool use_icp = o.scan_odometry_method == ReplayOptions::ScanOdometryMethod::kIcp;
   const bool scan_odometry = o.scan_odometry && !o.use_odometry;
   ConvertedScan buf;
   heading->reset(static_cast<float>(r.initial_yaw_rad));
@@ -380,6 +431,9 @@ ReplayResult replay_offline(const CarmenLog& log, const ReplayOptions& o) {
   std::vector<KeyframeAtCreation> created;
   std::vector<long> step_keyframe;  // per estimate: the newest keyframe's seq then (-1: none)
   const bool loop_trace = std::getenv("ICAM_REPLAY_LOOP_TRACE") != nullptr;
+  // ICAM_REPLAY_SCAN_ODOMETRY_TRACE=1: each scan's laser odometry beside the logged
+  // odometry's move in the same world frame (stderr), to measure it against the odometry.
+  const bool odometry_trace = std::getenv("ICAM_REPLAY_SCAN_ODOMETRY_TRACE") != nullptr;
 
   const auto wall_start = std::chrono::steady_clock::now();
   double last_map_s = -std::numeric_limits<double>::infinity();
@@ -420,12 +474,25 @@ ReplayResult replay_offline(const CarmenLog& log, const ReplayOptions& o) {
       const icam::slam::MotionPrior prior = odometry_prior(log.scans[i - 1].odom, m.odom, yaw_before);
       s = slam->step(buf.scan, h.yaw_rad, buf.scan.stamp_ms, update_map, prior);
     } else if (scan_odometry) {
-      const icam::slam::ScanTranslation t = translation->measure(buf.scan, h.yaw_rad, buf.scan.stamp_ms);
+      icam::slam::ScanTranslation t;
+      if (use_icp) {
+        const icam::slam::ScanIcpResult ir = icp->measure(buf.scan, h.yaw_rad, buf.scan.stamp_ms);
+        t = ir.translation;
+        r.scan_icp_too_few_matches += ir.status == icam::slam::IcpStatus::kTooFewMatches ? 1 : 0;
+        r.scan_icp_beyond_bound += (ir.beyond_bound_x ? 1 : 0) + (ir.beyond_bound_y ? 1 : 0);
+      } else {
+        t = translation->measure(buf.scan, h.yaw_rad, buf.scan.stamp_ms);
+      }
       r.scan_odometry_x += t.x.valid ? 1 : 0;
       r.scan_odometry_y += t.y.valid ? 1 : 0;
       r.scan_odometry_coasted_x += t.x.coasted ? 1 : 0;
       r.scan_odometry_coasted_y += t.y.coasted ? 1 : 0;
       icam::slam::MotionPrior prior{t.x.move_m, t.y.move_m, t.x.valid, t.y.valid};
+      if (odometry_trace && i > r.start_scan) {
+        const icam::slam::MotionPrior odo = odometry_prior(log.scans[i - 1].odom, m.odom, yaw_before);
+        std::fprintf(stderr, "odotrace %zu %.3f %d %d %.4f %d %d %.4f %.4f %.4f\n", i, now_s, t.x.valid, t.x.coasted,
+                     t.x.move_m, t.y.valid, t.y.coasted, t.y.move_m, odo.dx_m, odo.dy_m);
+      }
       s = slam->step(buf.scan, h.yaw_rad, buf.scan.stamp_ms, update_map, prior);
     } else {
       s = slam->step(buf.scan, h.yaw_rad, buf.scan.stamp_ms, update_map);
@@ -471,6 +538,7 @@ ReplayResult replay_offline(const CarmenLog& log, const ReplayOptions& o) {
     e.corrected_pose = e.pose;
     r.estimates.push_back(e);
   }
+  r.scan_icp_keyframes = icp->keyframes();
   r.loops_closed = slam->loops_closed();
   r.backcorrections = slam->backcorrections();
   r.keyframes = slam->keyframes().size();

@@ -31,6 +31,7 @@
 #include "target/heading/heading_params.h"
 #include "target/slam/map_line.h"
 #include "target/slam/scan.h"
+#include "target/slam/scan_icp.h"
 #include "target/slam/scan_translation.h"
 #include "target/slam/slam_params.h"
 
@@ -81,6 +82,11 @@ struct ReplayOptions {
   // each axis it measures.
   bool scan_odometry = false;
   icam::slam::ScanTranslationParams scan_translation;
+  // Which laser odometry (`scan_odometry.method`): the per-axis histograms
+  // (scan_translation.h) or point-to-line ICP against a keyframe (scan_icp.h).
+  enum class ScanOdometryMethod { kHistogram = 0, kIcp = 1 };
+  ScanOdometryMethod scan_odometry_method = ScanOdometryMethod::kHistogram;
+  icam::slam::ScanIcpParams scan_icp;
   // The map is updated when at least this much log time has passed since its last update
   // [s], 0 .. 5 (0: every scan). The paper's SLAM board: 1 Hz.
   double map_period_s = 1.0;
@@ -142,6 +148,11 @@ struct ReplayResult {
   std::size_t scan_odometry_y = 0;
   std::size_t scan_odometry_coasted_x = 0;  // of those, from the last measured velocity (coast_s)
   std::size_t scan_odometry_coasted_y = 0;
+  // ICP (scan_odometry.method=1): keyframes taken, scans with too few matches, axis readings
+  // refused beyond the speed bound.
+  std::size_t scan_icp_keyframes = 0;
+  std::size_t scan_icp_too_few_matches = 0;
+  std::size_t scan_icp_beyond_bound = 0;
   std::size_t scans_truncated = 0;  // more beams than the firmware's capacity (the rest dropped)
   // Loop closing (target/slam loop_closure.h): loops closed by the wide search, jumps onto
   // old lines spread back, map lines moved, times the keyframe chain was full and thinned.

@@ -13,5 +13,6 @@ icam_firmware_library(icam_target_slam
   loop_closure.cpp
   ortho_slam.cpp
   scan_translation.cpp
+  scan_icp.cpp
   param_check.cpp)
 target_link_libraries(icam_target_slam PUBLIC icam_protocol_common icam_target_control)

@@ -95,4 +95,37 @@ ParamIssue check(const ScanTranslationParams& p) {
   return {};
 }
 
+ParamIssue check(const ScanIcpParams& p) {
+  ICAM_RETURN_IF_BAD(check_range(p.max_range_m, 1.0f, 80.0f, "scan_icp.max_range_m"));
+  ICAM_RETURN_IF_BAD(check_range(as_float(p.normal_beams), 1.0f, 5.0f, "scan_icp.normal_beams"));
+  ICAM_RETURN_IF_BAD(check_range(p.neighbour_gap_m, 0.05f, 1.0f, "scan_icp.neighbour_gap_m"));
+  ICAM_RETURN_IF_BAD(check_range(p.grazing_incidence_rad, deg_to_rad(2.0f), deg_to_rad(30.0f), "scan_icp.grazing_incidence_rad"));
+  ICAM_RETURN_IF_BAD(check_range(p.max_line_rms_m, 0.005f, 0.2f, "scan_icp.max_line_rms_m"));
+  ICAM_RETURN_IF_BAD(check_range(as_float(p.search_beams), 1.0f, 10.0f, "scan_icp.search_beams"));
+  ICAM_RETURN_IF_BAD(check_range(p.gate_start_m, 0.05f, 2.0f, "scan_icp.gate_start_m"));
+  ICAM_RETURN_IF_BAD(check_range(p.gate_end_m, 0.01f, 1.0f, "scan_icp.gate_end_m"));
+  ICAM_RETURN_IF_BAD(check_range(p.gate_shrink, 0.1f, 1.0f, "scan_icp.gate_shrink"));
+  ICAM_RETURN_IF_BAD(check_range(p.max_pair_m, 0.1f, 5.0f, "scan_icp.max_pair_m"));
+  ICAM_RETURN_IF_BAD(check_range(p.max_normal_angle_rad, deg_to_rad(5.0f), deg_to_rad(90.0f), "scan_icp.max_normal_angle_rad"));
+  ICAM_RETURN_IF_BAD(check_range(p.robust_scale_m, 0.005f, 0.5f, "scan_icp.robust_scale_m"));
+  ICAM_RETURN_IF_BAD(check_range(as_float(p.max_iterations), 1.0f, 50.0f, "scan_icp.max_iterations"));
+  ICAM_RETURN_IF_BAD(check_range(p.converged_m, 1e-5f, 0.01f, "scan_icp.converged_m"));
+  ICAM_RETURN_IF_BAD(check_range(p.converged_rad, 1e-6f, 0.01f, "scan_icp.converged_rad"));
+  ICAM_RETURN_IF_BAD(check_range(p.translation_prior_points, 0.0f, 100.0f, "scan_icp.translation_prior_points"));
+  ICAM_RETURN_IF_BAD(check_range(p.rotation_prior_points_per_rad2, 0.0f, 1e7f, "scan_icp.rotation_prior_points_per_rad2"));
+  ICAM_RETURN_IF_BAD(check_range(p.max_rotation_rad, 0.0f, deg_to_rad(10.0f), "scan_icp.max_rotation_rad"));
+  ICAM_RETURN_IF_BAD(check_range(p.min_axis_information, 1.0f, 500.0f, "scan_icp.min_axis_information"));
+  ICAM_RETURN_IF_BAD(check_range(as_float(p.min_matches), 3.0f, 500.0f, "scan_icp.min_matches"));
+  ICAM_RETURN_IF_BAD(check_range(p.min_match_share, 0.0f, 1.0f, "scan_icp.min_match_share"));
+  ICAM_RETURN_IF_BAD(check_range(p.max_speed_mps, 0.1f, 5.0f, "scan_icp.max_speed_mps"));
+  ICAM_RETURN_IF_BAD(check_range(p.search_margin_m, 0.0f, 1.0f, "scan_icp.search_margin_m"));
+  ICAM_RETURN_IF_BAD(check_range(p.keyframe_distance_m, 0.05f, 10.0f, "scan_icp.keyframe_distance_m"));
+  ICAM_RETURN_IF_BAD(check_range(p.keyframe_turn_rad, deg_to_rad(1.0f), deg_to_rad(90.0f), "scan_icp.keyframe_turn_rad"));
+  ICAM_RETURN_IF_BAD(check_range(p.keyframe_match_share, 0.0f, 1.0f, "scan_icp.keyframe_match_share"));
+  ICAM_RETURN_IF_BAD(check_range(p.coast_s, 0.0f, 10.0f, "scan_icp.coast_s"));
+  // The gate shrinks from its start to its end.
+  if (p.gate_end_m > p.gate_start_m) return {ParamError::kInconsistent, "scan_icp.gate_end_m"};
+  return {};
+}
+
 }  // namespace icam::slam

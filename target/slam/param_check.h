@@ -4,6 +4,7 @@
 #pragma once
 
 #include "target/control/param_check.h"
+#include "target/slam/scan_icp.h"
 #include "target/slam/scan_translation.h"
 #include "target/slam/slam_params.h"
 
@@ -14,5 +15,6 @@ using control::ParamIssue;
 
 ParamIssue check(const SlamParams& p);
 ParamIssue check(const ScanTranslationParams& p);
+ParamIssue check(const ScanIcpParams& p);
 
 }  // namespace icam::slam
