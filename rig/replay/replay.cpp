@@ -55,14 +55,14 @@ struct IcpEntry {
 #define ICAM_ICP_U8(f) {"scan_icp." #f, nullptr, nullptr, [](icam::slam::ScanIcpParams& p) { return &p.f; }, false}
 const IcpEntry kIcpParams[] = {
     ICAM_ICP_F(max_range_m), ICAM_ICP_U8(normal_beams), ICAM_ICP_F(neighbour_gap_m),
-    ICAM_ICP_DEG("grazing_incidence_deg", grazing_incidence_rad), ICAM_ICP_F(max_line_rms_m),
+    ICAM_ICP_DEG("grazing_incidence_deg", grazing_incidence_rad), ICAM_ICP_F(max_line_rms_m), ICAM_ICP_F(ray_weight),
     ICAM_ICP_U8(search_beams), ICAM_ICP_F(gate_start_m), ICAM_ICP_F(gate_end_m), ICAM_ICP_F(gate_shrink),
     ICAM_ICP_F(max_pair_m), ICAM_ICP_DEG("max_normal_angle_deg", max_normal_angle_rad), ICAM_ICP_F(robust_scale_m),
     ICAM_ICP_U8(max_iterations), ICAM_ICP_F(translation_prior_points), ICAM_ICP_F(rotation_prior_points_per_rad2),
     ICAM_ICP_DEG("max_rotation_deg", max_rotation_rad), ICAM_ICP_F(min_axis_information), ICAM_ICP_N(min_matches),
     ICAM_ICP_F(min_match_share), ICAM_ICP_F(max_speed_mps), ICAM_ICP_F(search_margin_m),
     ICAM_ICP_F(keyframe_distance_m), ICAM_ICP_DEG("keyframe_turn_deg", keyframe_turn_rad),
-    ICAM_ICP_F(keyframe_match_share), ICAM_ICP_F(coast_s),
+    ICAM_ICP_F(keyframe_match_share), ICAM_ICP_F(coast_s), ICAM_ICP_F(velocity_gain),
 };
 
 struct ParamEntry {
@@ -220,6 +220,10 @@ void set_param(ReplayOptions& o, const std::string& name, double value) {
                                           : ReplayOptions::ScanOdometryMethod::kIcp;
     return;
   }
+  if (name == "scan_icp.histogram_guess") {
+    o.scan_icp_histogram_guess = value != 0.0;
+    return;
+  }
   for (const IcpEntry& e : kIcpParams) {
     if (name != e.name) continue;
     const double v = e.degrees ? value * M_PI / 180.0 : value;
@@ -274,6 +278,7 @@ double get_param(const ReplayOptions& o, const std::string& name) {
   if (name == "heading.track_rotation") return o.heading.track_rotation ? 1.0 : 0.0;
   if (name == "prediction") return o.slam.prediction == icam::slam::Prediction::kZeroMotion ? 0.0 : 1.0;
   if (name == "scan_odometry.method") return static_cast<double>(o.scan_odometry_method);
+  if (name == "scan_icp.histogram_guess") return o.scan_icp_histogram_guess ? 1.0 : 0.0;
   ReplayOptions copy = o;  // the tables' accessors take a mutable struct
   for (const IcpEntry& e : kIcpParams) {
     if (name != e.name) continue;
@@ -303,7 +308,7 @@ std::vector<std::string> param_names() {
                                 "scan_odometry.grazing_incidence_deg", "scan_odometry.neighbour_points",
                                 "scan_odometry.count_isolated", "scan_odometry.coast_s",
                                 "scan_odometry.collinear_ratio", "odometry_heading_as_motion",
-                                "heading.track_rotation", "scan_odometry.method"};
+                                "heading.track_rotation", "scan_odometry.method", "scan_icp.histogram_guess"};
   for (const IcpEntry& e : kIcpParams) out.push_back(e.name);
   for (const ParamEntry& e : kParams) out.push_back(e.name);
   return out;
@@ -470,13 +475,24 @@ ReplayResult replay_offline(const CarmenLog& log, const ReplayOptions& o) {
     const bool update_map = now_s - last_map_s >= o.map_period_s;
     if (update_map) last_map_s = now_s;
     icam::slam::StepResult s;
-    if (o.use_odometry && o.odometry_position_prior && i > r.start_scan) {
+    static const char* mix = std::getenv("ICAM_TMP_MIX");
+    if (mix && mix[0] == 'A' && i > r.start_scan) {
+      const icam::slam::MotionPrior prior = odometry_prior(log.scans[i - 1].odom, m.odom, yaw_before);
+      s = slam->step(buf.scan, h.yaw_rad, buf.scan.stamp_ms, update_map, prior);
+    } else if (mix && mix[0] == 'B' && i > r.start_scan) {
+      const icam::slam::ScanIcpResult ir = icp->measure(buf.scan, h.yaw_rad, buf.scan.stamp_ms);
+      icam::slam::MotionPrior prior{ir.translation.x.move_m, ir.translation.y.move_m, ir.translation.x.valid, ir.translation.y.valid};
+      s = slam->step(buf.scan, h.yaw_rad, buf.scan.stamp_ms, update_map, prior);
+    } else if (o.use_odometry && o.odometry_position_prior && i > r.start_scan) {
       const icam::slam::MotionPrior prior = odometry_prior(log.scans[i - 1].odom, m.odom, yaw_before);
       s = slam->step(buf.scan, h.yaw_rad, buf.scan.stamp_ms, update_map, prior);
     } else if (scan_odometry) {
       icam::slam::ScanTranslation t;
       if (use_icp) {
-        const icam::slam::ScanIcpResult ir = icp->measure(buf.scan, h.yaw_rad, buf.scan.stamp_ms);
+        icam::slam::ScanTranslation guess;
+        if (o.scan_icp_histogram_guess) guess = translation->measure(buf.scan, h.yaw_rad, buf.scan.stamp_ms);
+        const icam::slam::ScanIcpResult ir =
+            icp->measure(buf.scan, h.yaw_rad, buf.scan.stamp_ms, o.scan_icp_histogram_guess ? &guess : nullptr);
         t = ir.translation;
         r.scan_icp_too_few_matches += ir.status == icam::slam::IcpStatus::kTooFewMatches ? 1 : 0;
         r.scan_icp_beyond_bound += (ir.beyond_bound_x ? 1 : 0) + (ir.beyond_bound_y ? 1 : 0);
@@ -490,8 +506,9 @@ ReplayResult replay_offline(const CarmenLog& log, const ReplayOptions& o) {
       icam::slam::MotionPrior prior{t.x.move_m, t.y.move_m, t.x.valid, t.y.valid};
       if (odometry_trace && i > r.start_scan) {
         const icam::slam::MotionPrior odo = odometry_prior(log.scans[i - 1].odom, m.odom, yaw_before);
-        std::fprintf(stderr, "odotrace %zu %.3f %d %d %.4f %d %d %.4f %.4f %.4f\n", i, now_s, t.x.valid, t.x.coasted,
-                     t.x.move_m, t.y.valid, t.y.coasted, t.y.move_m, odo.dx_m, odo.dy_m);
+        std::fprintf(stderr, "odotrace %zu %.3f %d %d %.4f %d %d %.4f %.4f %.4f %.2f %.2f %u\n", i, now_s, t.x.valid,
+                     t.x.coasted, t.x.move_m, t.y.valid, t.y.coasted, t.y.move_m, odo.dx_m, odo.dy_m, t.x.quality,
+                     t.y.quality, t.x.points);
       }
       s = slam->step(buf.scan, h.yaw_rad, buf.scan.stamp_ms, update_map, prior);
     } else {

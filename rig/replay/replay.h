@@ -87,6 +87,9 @@ struct ReplayOptions {
   enum class ScanOdometryMethod { kHistogram = 0, kIcp = 1 };
   ScanOdometryMethod scan_odometry_method = ScanOdometryMethod::kHistogram;
   icam::slam::ScanIcpParams scan_icp;
+  // ICP starts from the histograms' displacement on each axis they measured
+  // (`scan_icp.histogram_guess`, ScanIcpTracker::measure's guess).
+  bool scan_icp_histogram_guess = true;
   // The map is updated when at least this much log time has passed since its last update
   // [s], 0 .. 5 (0: every scan). The paper's SLAM board: 1 Hz.
   double map_period_s = 1.0;

@@ -101,6 +101,7 @@ ParamIssue check(const ScanIcpParams& p) {
   ICAM_RETURN_IF_BAD(check_range(p.neighbour_gap_m, 0.05f, 1.0f, "scan_icp.neighbour_gap_m"));
   ICAM_RETURN_IF_BAD(check_range(p.grazing_incidence_rad, deg_to_rad(2.0f), deg_to_rad(30.0f), "scan_icp.grazing_incidence_rad"));
   ICAM_RETURN_IF_BAD(check_range(p.max_line_rms_m, 0.005f, 0.2f, "scan_icp.max_line_rms_m"));
+  ICAM_RETURN_IF_BAD(check_range(p.ray_weight, 0.0f, 1.0f, "scan_icp.ray_weight"));
   ICAM_RETURN_IF_BAD(check_range(as_float(p.search_beams), 1.0f, 10.0f, "scan_icp.search_beams"));
   ICAM_RETURN_IF_BAD(check_range(p.gate_start_m, 0.05f, 2.0f, "scan_icp.gate_start_m"));
   ICAM_RETURN_IF_BAD(check_range(p.gate_end_m, 0.01f, 1.0f, "scan_icp.gate_end_m"));
@@ -123,6 +124,7 @@ ParamIssue check(const ScanIcpParams& p) {
   ICAM_RETURN_IF_BAD(check_range(p.keyframe_turn_rad, deg_to_rad(1.0f), deg_to_rad(90.0f), "scan_icp.keyframe_turn_rad"));
   ICAM_RETURN_IF_BAD(check_range(p.keyframe_match_share, 0.0f, 1.0f, "scan_icp.keyframe_match_share"));
   ICAM_RETURN_IF_BAD(check_range(p.coast_s, 0.0f, 10.0f, "scan_icp.coast_s"));
+  ICAM_RETURN_IF_BAD(check_range(p.velocity_gain, 0.05f, 1.0f, "scan_icp.velocity_gain"));
   // The gate shrinks from its start to its end.
   if (p.gate_end_m > p.gate_start_m) return {ParamError::kInconsistent, "scan_icp.gate_end_m"};
   return {};

@@ -69,6 +69,7 @@ void ScanIcpTracker::reset() {
   has_keyframe_ = false;
   pos_m_[0] = pos_m_[1] = 0.0f;
   for (uint8_t a = 0; a < 2; ++a) {
+    measured_pos_m_[a] = 0.0f;
     have_velocity_[a] = false;
     velocity_mps_[a] = 0.0f;
     since_measured_s_[a] = 0.0f;
@@ -157,6 +158,12 @@ void ScanIcpTracker::take_keyframe(const Scan& scan, float yaw_rad) {
       syy += dy * dy;
       ++m;
     }
+    // Not on a line (the checks below): matched along its ray, if at all.
+    const float range_m = hypotf(p.x_m, p.y_m);
+    if (range_m > 0.0f) {
+      r.normal = Point2{p.x_m / range_m, p.y_m / range_m};
+      r.ray_normal = true;
+    }
     // At least three points (a line through two has no spread to judge it by).
     if (m < 3 || !(left || right)) continue;
     const float inv_m = 1.0f / static_cast<float>(m);
@@ -172,6 +179,7 @@ void ScanIcpTracker::take_keyframe(const Scan& scan, float yaw_rad) {
     const float line_angle = 0.5f * atan2f(2.0f * cxy, cxx - cyy);
     r.normal = Point2{-sinf(line_angle), cosf(line_angle)};
     r.has_normal = true;
+    r.ray_normal = false;
   }
   ref_count_ = n;
   ref_yaw_rad_ = yaw_rad;
@@ -183,7 +191,7 @@ void ScanIcpTracker::take_keyframe(const Scan& scan, float yaw_rad) {
 }
 
 ScanIcpTracker::Solve ScanIcpTracker::solve(float tx_m, float ty_m) const {
-  Solve out{tx_m, ty_m, 0.0f, {}, 0, 0};
+  Solve out{tx_m, ty_m, 0.0f, {}, 0, 0, 0.0f};
   const uint16_t n = static_cast<uint16_t>(points_.size());
   const int32_t window = params_.search_beams;
   const float mid_beam = 0.5f * static_cast<float>(ref_count_ - 1);
@@ -194,12 +202,14 @@ ScanIcpTracker::Solve ScanIcpTracker::solve(float tx_m, float ty_m) const {
   const bool rotate = params_.max_rotation_rad > 0.0f;
   const float prior_t = params_.translation_prior_points;
   const float prior_r = params_.rotation_prior_points_per_rad2;
+  const bool use_rays = params_.ray_weight > 0.0f;
   float gate_m = params_.gate_start_m;
   for (uint8_t it = 0; it < params_.max_iterations; ++it) {
     const float c = cosf(out.rot_rad), s = sinf(out.rot_rad);
     float h[3][3] = {};
     float g[3] = {};
     uint16_t matches = 0;
+    float weight_sum = 0.0f;
     for (uint16_t i = 0; i < n; ++i) {
       const Point2& p = points_[i];
       if (!is_point(p)) continue;
@@ -215,7 +225,7 @@ ScanIcpTracker::Solve ScanIcpTracker::solve(float tx_m, float ty_m) const {
       for (int32_t j = centre - window; j <= centre + window; ++j) {
         if (j < 0 || j >= static_cast<int32_t>(ref_count_)) continue;
         const IcpReferencePoint& r = reference_.beams[j];
-        if (!r.has_normal) continue;
+        if (!r.has_normal && !(use_rays && r.ray_normal)) continue;
         const float dx = qx - r.p.x_m, dy = qy - r.p.y_m;
         const float d2 = dx * dx + dy * dy;
         if (d2 < best_d2) {
@@ -229,18 +239,22 @@ ScanIcpTracker::Solve ScanIcpTracker::solve(float tx_m, float ty_m) const {
       if (!(fabsf(res) <= gate_m)) continue;
       Point2 dir;
       // The point's own surface must run along the reference's line (|dir . normal| small).
-      if (point_direction(i, dir) && fabsf(dir.x_m * r.normal.x_m + dir.y_m * r.normal.y_m) > sin_normal) continue;
-      const float w = 1.0f / (1.0f + res * res / robust2);
+      if (r.has_normal && point_direction(i, dir) && fabsf(dir.x_m * r.normal.x_m + dir.y_m * r.normal.y_m) > sin_normal) {
+        continue;
+      }
+      const float w = (r.has_normal ? 1.0f : params_.ray_weight) / (1.0f + res * res / robust2);
       const float j3[3] = {r.normal.x_m, r.normal.y_m, rotate ? r.normal.y_m * rx - r.normal.x_m * ry : 0.0f};
       for (uint8_t a = 0; a < 3; ++a) {
         g[a] += w * j3[a] * res;
         for (uint8_t b = 0; b < 3; ++b) h[a][b] += w * j3[a] * j3[b];
       }
       ++matches;
+      weight_sum += w;
     }
     for (uint8_t a = 0; a < 3; ++a)
       for (uint8_t b = 0; b < 3; ++b) out.information[a][b] = h[a][b];
     out.matches = matches;
+    out.inlier_weight = weight_sum;
     out.iterations = static_cast<uint8_t>(it + 1);
     // Priors: towards the prediction on the translation, towards the heading estimator's
     // yaw on the rotation (a 2-DOF solve: the rotation pinned).
@@ -274,7 +288,7 @@ ScanIcpTracker::Solve ScanIcpTracker::solve(float tx_m, float ty_m) const {
   return out;
 }
 
-ScanIcpResult ScanIcpTracker::measure(const Scan& scan, float yaw_rad, uint32_t now_ms) {
+ScanIcpResult ScanIcpTracker::measure(const Scan& scan, float yaw_rad, uint32_t now_ms, const ScanTranslation* guess) {
   ScanIcpResult out;
   if (scan.range_mm == nullptr || scan.count == 0 || !(fabsf(scan.angle_step_rad) > 0.0f) ||
       !isfinite(scan.angle_step_rad) || !isfinite(scan.angle_first_rad) || !isfinite(yaw_rad) ||
@@ -302,7 +316,22 @@ ScanIcpResult ScanIcpTracker::measure(const Scan& scan, float yaw_rad, uint32_t 
     const bool fresh = have_velocity_[a] && since_measured_s_[a] + dt_s <= params_.coast_s;
     predicted[a] = pos_m_[a] + (fresh ? velocity_mps_[a] * dt_s : 0.0f);
   }
-  const Solve sol = solve(predicted[0], predicted[1]);
+  Solve sol = solve(predicted[0], predicted[1]);
+  if (guess != nullptr) {
+    // The second start: the guess on each axis it measured, the prediction on the others.
+    float start[2] = {predicted[0], predicted[1]};
+    bool differs = false;
+    for (uint8_t a = 0; a < 2; ++a) {
+      const AxisTranslation& g = a == 0 ? guess->x : guess->y;
+      if (!g.valid || g.coasted || !isfinite(g.move_m)) continue;
+      start[a] = pos_m_[a] + g.move_m;
+      differs = differs || fabsf(start[a] - predicted[a]) > params_.gate_end_m;
+    }
+    if (differs) {
+      const Solve other = solve(start[0], start[1]);
+      if (other.inlier_weight > sol.inlier_weight) sol = other;
+    }
+  }
   out.matches = sol.matches;
   out.iterations = sol.iterations;
   out.rotation_rad = sol.rot_rad;
@@ -329,14 +358,18 @@ ScanIcpResult ScanIcpTracker::measure(const Scan& scan, float yaw_rad, uint32_t 
     if (enough && information[a] >= params_.min_axis_information && !*beyond[a]) {
       t.valid = true;
       t.move_m = move_m;
-      if (dt_s > 0.0f) {
-        // Bounded by the search's speed: the margin over a short dt is no speed.
+      const float span_s = since_measured_s_[a] + dt_s;
+      if (span_s > 0.0f) {
+        // The mean velocity since the last measurement, bounded by the search's speed (the
+        // margin over a short dt is no speed).
         const float vmax = params_.max_speed_mps;
-        velocity_mps_[a] = clampf(move_m / dt_s, -vmax, vmax);
+        const float v = clampf((solved[a] - measured_pos_m_[a]) / span_s, -vmax, vmax);
+        velocity_mps_[a] = have_velocity_[a] ? velocity_mps_[a] + params_.velocity_gain * (v - velocity_mps_[a]) : v;
         have_velocity_[a] = true;
       }
       since_measured_s_[a] = 0.0f;
       pos_m_[a] = solved[a];
+      measured_pos_m_[a] = solved[a];
       continue;
     }
     since_measured_s_[a] += dt_s;
@@ -356,6 +389,9 @@ ScanIcpResult ScanIcpTracker::measure(const Scan& scan, float yaw_rad, uint32_t 
       fabsf(wrap_pi(yaw_rad - ref_yaw_rad_)) > params_.keyframe_turn_rad || share < params_.keyframe_match_share) {
     // Turned by the heading estimator's yaw, as the next scans' points are (not by the
     // refinement, which is not reported).
+    // The last measured positions, moved into the new keyframe's frame.
+    measured_pos_m_[0] -= pos_m_[0];
+    measured_pos_m_[1] -= pos_m_[1];
     take_keyframe(scan, yaw_rad);
     out.keyframe_replaced = true;
   }

@@ -48,6 +48,13 @@ struct ScanIcpParams {
   float neighbour_gap_m = 0.3f;
   float grazing_incidence_rad = deg_to_rad(10.0f);
   float max_line_rms_m = 0.03f;
+  // A point with no line through it (clutter, a corner, a far surface too rough or too
+  // sparse for a line) is matched along its reference beam instead: its normal is the ray's
+  // direction, and the residual is the range difference, which moving along the ray changes
+  // one for one while its position across the ray is only known to the beam's width. Its
+  // weight relative to a point on a line, 0 .. 1 (0: such points are not used). The far end
+  // of a corridor is often such points (a door, a person, clutter at 15-20 m).
+  float ray_weight = 1.0f;
   // Correspondence search: this many beams either side of the projected beam, 1 .. 10.
   uint8_t search_beams = 3;
   // A match's distance across the reference line is gated, starting at gate_start_m and
@@ -75,7 +82,7 @@ struct ScanIcpParams {
   // rotation_prior_points_per_rad2 [1/rad^2], 0 .. 1e7, on the rotation towards the heading
   // estimator's (a 1 deg refinement costs as much as 1e5 x (0.0175)^2 = 30 points' metre^2).
   float translation_prior_points = 1.0f;
-  float rotation_prior_points_per_rad2 = 1.0e5f;
+  float rotation_prior_points_per_rad2 = 1.0f;
   // The rotation refinement is bounded [rad], 0 .. 10 deg (0: a 2-DOF solve).
   float max_rotation_rad = deg_to_rad(3.0f);
   // An axis is measured when its marginal information (the 3x3 information matrix's Schur
@@ -99,6 +106,13 @@ struct ScanIcpParams {
   // An unmeasured axis reports the velocity last measured on it for up to this long after
   // that measurement [s], 0 .. 10 (0: never), as ScanTranslationParams::coast_s.
   float coast_s = 2.0f;
+  // The velocity (coasting and the next scan's starting guess) is low-passed with this gain
+  // per measurement, 0.05 .. 1 (1: the last measurement alone): one scan's move is known to
+  // ~1 cm, 0.06 m/s at 6 scans/s, while the vehicle's speed changes over seconds. A
+  // measurement after coasting teaches the mean velocity since the last measurement (the
+  // move from there over the whole stretch), not the step's jump: that jump is the
+  // coasting's error gathered over the stretch (as OrthoSlam's measurement gap).
+  float velocity_gain = 0.3f;
 };
 
 // A keyframe beam: its point (world orientation, centred on the keyframe's vehicle position)
@@ -107,7 +121,8 @@ struct IcpReferencePoint {
   Point2 p;
   Point2 normal;
   bool valid = false;       // a measurement within max_range_m
-  bool has_normal = false;  // on a line (matched only then)
+  bool has_normal = false;  // on a line
+  bool ray_normal = false;  // not on a line: the normal is the ray's direction (ray_weight)
 };
 
 // Caller-owned storage for the keyframe's beams (kept between scans, unlike PointScratch).
@@ -153,8 +168,14 @@ class ScanIcpTracker {
   // Forgets the keyframe and the velocities.
   void reset();
   // The displacement since the previous scan; yaw_rad: the scan's heading (world frame),
-  // now_ms: its time (bounds the search and the coasting).
-  ScanIcpResult measure(const Scan& scan, float yaw_rad, uint32_t now_ms);
+  // now_ms: its time (bounds the search and the coasting). guess (optional): a coarse
+  // displacement since the previous scan from a method that searches the whole speed bound
+  // (scan_translation.h's histograms), the starting point on each axis it measured (not
+  // coasted) as a second start beside the velocity prediction: ICP converges only within
+  // its gate of the answer, and keyframes 1 m apart (the Radish logs) or a sudden stop are
+  // beyond it; the histograms themselves are biased by grazing walls, so the start whose
+  // solution matches better (more inlier weight at the final gate) is kept.
+  ScanIcpResult measure(const Scan& scan, float yaw_rad, uint32_t now_ms, const ScanTranslation* guess = nullptr);
 
   const ScanIcpParams& params() const { return params_; }
   uint32_t keyframes() const { return keyframes_; }  // keyframes taken since construction
@@ -165,6 +186,7 @@ class ScanIcpTracker {
     float information[3][3];  // of the matches only (no priors)
     uint16_t matches;
     uint8_t iterations;
+    float inlier_weight;  // sum of the robust weights at the last iteration
   };
   // This scan's beams into points_, beam i at index i (a non-finite x: no point there).
   uint16_t fill_points(const Scan& scan, float yaw_rad, bool& truncated);
@@ -188,6 +210,7 @@ class ScanIcpTracker {
   uint32_t previous_ms_ = 0;
   float velocity_mps_[2] = {0.0f, 0.0f};
   float since_measured_s_[2] = {0.0f, 0.0f};
+  float measured_pos_m_[2] = {0.0f, 0.0f};  // the position at the last measurement (keyframe frame)
   bool have_velocity_[2] = {false, false};
   uint32_t keyframes_ = 0;
 };
