@@ -55,7 +55,7 @@ struct IcpEntry {
 #define ICAM_ICP_U8(f) {"scan_icp." #f, nullptr, nullptr, [](icam::slam::ScanIcpParams& p) { return &p.f; }, false}
 const IcpEntry kIcpParams[] = {
     ICAM_ICP_F(max_range_m), ICAM_ICP_U8(normal_beams), ICAM_ICP_F(neighbour_gap_m),
-    ICAM_ICP_DEG("grazing_incidence_deg", grazing_incidence_rad), ICAM_ICP_F(max_line_rms_m), ICAM_ICP_F(ray_weight),
+    ICAM_ICP_DEG("grazing_incidence_deg", grazing_incidence_rad), ICAM_ICP_F(max_line_rms_m), ICAM_ICP_F(ray_weight), ICAM_ICP_DEG("ray_max_incidence_deg", ray_max_incidence_rad),
     ICAM_ICP_U8(search_beams), ICAM_ICP_F(gate_start_m), ICAM_ICP_F(gate_end_m), ICAM_ICP_F(gate_shrink),
     ICAM_ICP_F(max_pair_m), ICAM_ICP_DEG("max_normal_angle_deg", max_normal_angle_rad), ICAM_ICP_F(robust_scale_m),
     ICAM_ICP_U8(max_iterations), ICAM_ICP_F(translation_prior_points), ICAM_ICP_F(rotation_prior_points_per_rad2),

@@ -102,6 +102,7 @@ ParamIssue check(const ScanIcpParams& p) {
   ICAM_RETURN_IF_BAD(check_range(p.grazing_incidence_rad, deg_to_rad(2.0f), deg_to_rad(30.0f), "scan_icp.grazing_incidence_rad"));
   ICAM_RETURN_IF_BAD(check_range(p.max_line_rms_m, 0.005f, 0.2f, "scan_icp.max_line_rms_m"));
   ICAM_RETURN_IF_BAD(check_range(p.ray_weight, 0.0f, 1.0f, "scan_icp.ray_weight"));
+  ICAM_RETURN_IF_BAD(check_range(p.ray_max_incidence_rad, deg_to_rad(5.0f), deg_to_rad(80.0f), "scan_icp.ray_max_incidence_rad"));
   ICAM_RETURN_IF_BAD(check_range(as_float(p.search_beams), 1.0f, 10.0f, "scan_icp.search_beams"));
   ICAM_RETURN_IF_BAD(check_range(p.gate_start_m, 0.05f, 2.0f, "scan_icp.gate_start_m"));
   ICAM_RETURN_IF_BAD(check_range(p.gate_end_m, 0.01f, 1.0f, "scan_icp.gate_end_m"));

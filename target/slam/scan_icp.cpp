@@ -129,6 +129,7 @@ void ScanIcpTracker::take_keyframe(const Scan& scan, float yaw_rad) {
   const uint16_t n = static_cast<uint16_t>(points_.size());
   const int32_t k = params_.normal_beams;
   const float max_var = params_.max_line_rms_m * params_.max_line_rms_m;
+  const float tan_ray_incidence = tanf(params_.ray_max_incidence_rad);
   for (uint16_t i = 0; i < n; ++i) {
     IcpReferencePoint& r = reference_.beams[i];
     r = IcpReferencePoint{};
@@ -158,11 +159,17 @@ void ScanIcpTracker::take_keyframe(const Scan& scan, float yaw_rad) {
       syy += dy * dy;
       ++m;
     }
-    // Not on a line (the checks below): matched along its ray, if at all.
+    // Not on a line (the checks below): matched along its ray if the surface faces it.
     const float range_m = hypotf(p.x_m, p.y_m);
-    if (range_m > 0.0f) {
-      r.normal = Point2{p.x_m / range_m, p.y_m / range_m};
-      r.ray_normal = true;
+    const uint16_t a = i > 0 && is_point(points_[i - 1]) ? static_cast<uint16_t>(i - 1) : i;
+    const uint16_t b = i + 1 < n && is_point(points_[i + 1]) ? static_cast<uint16_t>(i + 1) : i;
+    if (range_m > 0.0f && a != b) {
+      const float dr_m = hypotf(points_[b].x_m, points_[b].y_m) - hypotf(points_[a].x_m, points_[a].y_m);
+      const float across_m = range_m * fabsf(scan.angle_step_rad) * static_cast<float>(b - a);
+      if (fabsf(dr_m) <= across_m * tan_ray_incidence) {
+        r.normal = Point2{p.x_m / range_m, p.y_m / range_m};
+        r.ray_normal = true;
+      }
     }
     // At least three points (a line through two has no spread to judge it by).
     if (m < 3 || !(left || right)) continue;

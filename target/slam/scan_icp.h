@@ -55,6 +55,17 @@ struct ScanIcpParams {
   // weight relative to a point on a line, 0 .. 1 (0: such points are not used). The far end
   // of a corridor is often such points (a door, a person, clutter at 15-20 m).
   float ray_weight = 1.0f;
+  // Only where the surface faces the ray: its incidence (from the neighbouring beams'
+  // ranges, dr/dbeam = r tan(incidence)) at most this [rad], 5 .. 80 deg. A lateral move d
+  // changes the range by d tan(incidence), which the ray's residual takes for a move along
+  // the ray; and on a wall seen at a grazing angle the points lie at fixed bearings and move
+  // with the vehicle, which read along the ray is zero motion (the histograms' bias). A
+  // single return with no neighbour cannot be judged and is not used. 80 deg: the
+  // complement of grazing_incidence_rad, where neighbouring beams on a wall land too far
+  // apart for the line fit; a point seen flatter than that is used in neither form. (ACES,
+  // no odometry, relations <= 2 s: 30 / 45 / 60 / 80 deg 0.059 / 0.056 / 0.055 / 0.052 m: the
+  // rough surfaces seen obliquely help more than the lateral error costs.)
+  float ray_max_incidence_rad = deg_to_rad(80.0f);
   // Correspondence search: this many beams either side of the projected beam, 1 .. 10.
   uint8_t search_beams = 3;
   // A match's distance across the reference line is gated, starting at gate_start_m and

@@ -20,7 +20,7 @@ icam_test(target_heading_tests
 icam_test(target_slam_tests
   SOURCES stages_test.cpp motion_test.cpp line_map_test.cpp loop_test.cpp param_check_test.cpp
           wall_ends_test.cpp far_walls_test.cpp motion_prior_test.cpp scan_translation_test.cpp
-          measurement_gap_test.cpp loop_closure_test.cpp see_through_test.cpp
+          measurement_gap_test.cpp loop_closure_test.cpp see_through_test.cpp scan_icp_test.cpp
   LIBS icam_target_slam icam_target_heading icam_test_sim_world
   LABELS target
   TIMEOUT 300)
