@@ -359,6 +359,12 @@ ReplayOptions real_log_options() {
   // odometry: the axis a corridor does not measure moves with the scans instead of stopping
   // (ACES without odometry 0.695 -> 0.463 m, median 0.237 -> 0.056 m).
   o.scan_odometry = true;
+  // By point-to-line ICP against a keyframe (scan_icp.h), from the histograms' move as a
+  // second start (README, "Scan odometry by ICP"): on ACES the per-scan move against the
+  // logged odometry 2.8 / 3.3 cm rms (x / y) -> 1.0 / 1.0 cm, relations <= 2 s 0.084 ->
+  // 0.052 m, the mean 0.320 -> 0.151 m; CSAIL 2.103 -> 2.061 m; the infinite corridor
+  // 78.2 -> 87.6 m.
+  o.scan_odometry_method = ReplayOptions::ScanOdometryMethod::kIcp;
   // Loop closing with back-correction (target/slam loop_closure.h) stays off here too
   // (`--param slam.loop_closing=1`), measured on ACES 2026-12-13 (corrected trajectory,
   // without / with odometry): off 0.502 / 0.108 m; on with an 8 m search 0.554 / 0.110 m

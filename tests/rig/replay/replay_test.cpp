@@ -21,19 +21,19 @@ namespace {
 const std::string kDir = std::string(ICAM_SHARED_DIR) + "/datasets/kuemmerle2009/";
 
 // Measured (README) + margin.
-// Without odometry: the scans' own turn (heading) and move (scan odometry, coasting 2 s over
-// scans that do not measure an axis) as the prior.
-constexpr double kAcesTransMax_m = 0.35;  // measured 0.320 (0.502 without coasting, 1.157 before scan odometry)
-constexpr double kAcesMedianMax_m = 0.060;  // measured 0.050 (0.054, 0.234)
+// Without odometry: the scans' own turn (heading) and move (scan odometry by ICP, coasting 2 s
+// over scans that do not measure an axis) as the prior.
+constexpr double kAcesTransMax_m = 0.18;  // measured 0.151 (histograms 0.320, 0.502 without coasting, 1.157 before scan odometry)
+constexpr double kAcesMedianMax_m = 0.045;  // measured 0.039 (histograms 0.050, 0.054, 0.234)
 constexpr double kAcesRotMax_deg = 1.5;  // measured 1.37 (3.70)
 // Loop closing on (`--param slam.loop_closing=1`, its firmware defaults, off by default): the
 // corrected keyframe trajectory (the benchmark's convention) and the poses as estimated at the
-// time. Since scan odometry coasts (0.320 m off) it closes 2 loops here and is worse than off;
-// with `slam.loop_search_m=8` it closes none (0.264 m). Guarded so it stays measured.
-constexpr double kAcesLoopCorrectedMax_m = 0.45;  // measured 0.416 (0.454 at 8 m before coasting)
-constexpr double kAcesLoopOnlineMax_m = 0.48;     // measured 0.449
-constexpr double kCsailTransMax_m = 2.3;  // measured 2.103 (1.993 without coasting, 2.532)
-constexpr double kCsailMedianMax_m = 0.045;  // measured 0.036 (0.037, 0.191)
+// time. With the histograms' scan odometry (0.320 m off) it closed 2 loops and was worse than
+// off (0.416 / 0.449 m); with ICP's it closes one and is better than off (0.151 m).
+constexpr double kAcesLoopCorrectedMax_m = 0.14;  // measured 0.117 (histograms 0.416)
+constexpr double kAcesLoopOnlineMax_m = 0.15;     // measured 0.130 (histograms 0.449)
+constexpr double kCsailTransMax_m = 2.3;  // measured 2.061 (histograms 2.103, 1.993 without coasting, 2.532)
+constexpr double kCsailMedianMax_m = 0.035;  // measured 0.030 (histograms 0.036, 0.037, 0.191)
 constexpr double kCsailRotMax_deg = 9.0;  // measured 8.27 (16.62)
 // With odometry its yaw change is a vehicle-motion prediction (odometry_heading_as_motion).
 constexpr double kAcesOdoHeadingTransMax_m = 0.58;  // heading prior only: measured 0.538 (0.429 as continuity)
@@ -68,6 +68,11 @@ TEST(ReplayAces, WithoutOdometryStaysAtOrBelowTheMeasuredError) {
   // ... some of them from the velocity measured just before (coasting).
   EXPECT_GT(run.result.scan_odometry_coasted_x + run.result.scan_odometry_coasted_y, 0u);
   EXPECT_LT(run.result.scan_odometry_coasted_x, run.result.scan_odometry_x / 5);
+  // ICP's reference is a keyframe, replaced as the robot moves or turns (measured 917 of the
+  // 7,374 scans: stops and slow stretches keep theirs), rarely short of matches (measured 29).
+  EXPECT_GT(run.result.scan_icp_keyframes, run.result.slam_steps / 20);
+  EXPECT_LT(run.result.scan_icp_keyframes, run.result.slam_steps / 4);
+  EXPECT_LT(run.result.scan_icp_too_few_matches, run.result.slam_steps / 100);
 }
 
 TEST(ReplayAces, WithLoopClosingTheCorrectedTrajectoryStaysAtOrBelowTheMeasuredError) {
@@ -166,7 +171,8 @@ TEST(ReplayCsail, OdometryReadAsContinuityReLocksOntoOtherWalls) {
 
 // The infinite corridor (GMapping keyframes about 1 m apart on a nominal 1 s clock): the
 // longest straight run of the reference path (155.2 m) must not collapse. Scan odometry
-// coasting over the keyframes that see nothing across the corridor: 48.7 -> 78.2 m.
+// coasting over the keyframes that see nothing across the corridor: 48.7 -> 78.2 m; by ICP
+// from the histograms' move (keyframes 1 m apart, beyond ICP's gate from zero motion) 87.6 m.
 TEST(ReplayInfiniteCorridor, TheLongStraightRunDoesNotCollapse) {
   const std::string log = std::string(ICAM_SHARED_DIR) + "/datasets/radish-corrected/infinite-corridor-corrected.log.gz";
   const ReplayRun run = run_replay(log, std::nullopt, real_log_options(), true);
@@ -174,7 +180,7 @@ TEST(ReplayInfiniteCorridor, TheLongStraightRunDoesNotCollapse) {
   EXPECT_TRUE(run.result.nominal_clock);
   ASSERT_TRUE(run.reference);
   EXPECT_NEAR(run.reference->run.reference_length_m, 155.2, 0.1);
-  EXPECT_GE(run.reference->length_ratio, 0.45);  // measured 0.504 (78.2 m)
+  EXPECT_GE(run.reference->length_ratio, 0.52);  // measured 0.564 (87.6 m; histograms 0.504)
 }
 
 TEST(ReplayAces, WritesTheReportWithTheContractedMetrics) {
