@@ -23,6 +23,9 @@ const std::string kDir = std::string(ICAM_SHARED_DIR) + "/datasets/kuemmerle2009
 // Measured (README) + margin.
 // Without odometry: the scans' own turn (heading) and move (scan odometry by ICP, coasting 2 s
 // over scans that do not measure an axis) as the prior.
+// The mean is chaotic in the parameters: one scan_icp.* parameter away from its default it is
+// 0.15-0.41 m (rig/replay/README.md, "Scan odometry by ICP: the landscape"); a change that
+// moves it past the guard may be that landscape, not a regression: check the <= 2 s relations.
 constexpr double kAcesTransMax_m = 0.18;  // measured 0.151 (histograms 0.320, 0.502 without coasting, 1.157 before scan odometry)
 constexpr double kAcesMedianMax_m = 0.045;  // measured 0.039 (histograms 0.050, 0.054, 0.234)
 constexpr double kAcesRotMax_deg = 1.5;  // measured 1.37 (3.70)
