@@ -10,14 +10,17 @@ constexpr float kMetresPerMillimetre = 0.001f;
 constexpr float kSecondsPerMillisecond = 0.001f;
 constexpr uint32_t kBackwardsMs = 0x80000000u;
 constexpr float kPi = 3.14159265358979f;
-constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();  // a beam without a point
+// A line's spread can be judged from three points (through two it has none).
+constexpr uint16_t kMinLinePoints = 3;
 
 bool is_point(const Point2& p) { return isfinite(p.x_m); }
 
+// Into [-pi, pi) (the headings are not wrapped and grow with every turn).
 float wrap_pi(float a) {
-  while (a > kPi) a -= 2.0f * kPi;
-  while (a < -kPi) a += 2.0f * kPi;
-  return a;
+  float w = fmodf(a + kPi, 2.0f * kPi);
+  if (w < 0.0f) w += 2.0f * kPi;
+  return w - kPi;
 }
 
 float clampf(float v, float lo, float hi) { return v < lo ? lo : (v > hi ? hi : v); }
@@ -171,8 +174,7 @@ void ScanIcpTracker::take_keyframe(const Scan& scan, float yaw_rad) {
         r.ray_normal = true;
       }
     }
-    // At least three points (a line through two has no spread to judge it by).
-    if (m < 3 || !(left || right)) continue;
+    if (m < kMinLinePoints || !(left || right)) continue;
     const float inv_m = 1.0f / static_cast<float>(m);
     const float cxx = sxx * inv_m - sx * sx * inv_m * inv_m;
     const float cxy = sxy * inv_m - sx * sy * inv_m * inv_m;
