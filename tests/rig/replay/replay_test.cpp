@@ -21,18 +21,21 @@ namespace {
 const std::string kDir = std::string(ICAM_SHARED_DIR) + "/datasets/kuemmerle2009/";
 
 // Measured (README) + margin.
-// Without odometry: the scans' own turn (heading) and move (scan odometry, coasting 2 s over
-// scans that do not measure an axis) as the prior.
-constexpr double kAcesTransMax_m = 0.31;  // measured 0.275 (0.320 without loop closing, 0.502 without coasting, 1.157 before scan odometry)
-constexpr double kAcesMedianMax_m = 0.060;  // measured 0.051 (0.050, 0.054, 0.234)
+// Without odometry: the scans' own turn (heading) and move (scan odometry by ICP, coasting 2 s
+// over scans that do not measure an axis) as the prior.
+// The mean is chaotic in the parameters: one scan_icp.* parameter away from its default it is
+// 0.15-0.41 m (rig/replay/README.md, "Scan odometry by ICP: the landscape"); a change that
+// moves it past the guard may be that landscape, not a regression: check the <= 2 s relations.
+constexpr double kAcesTransMax_m = 0.13;  // measured 0.111 with loop closing (0.151 without; histograms 0.320, 0.502 without coasting, 1.157 before scan odometry)
+constexpr double kAcesMedianMax_m = 0.045;  // measured 0.040 (0.039; histograms 0.050, 0.054, 0.234)
 constexpr double kAcesRotMax_deg = 1.5;  // measured 1.37 (3.70)
-// Loop closing (on in real_log_options, 8 m search): the corrected keyframe trajectory (the
-// benchmark's convention) and the poses as estimated at the time. Without odometry it is
-// chaotic in its parameters (0.16-0.45 m, 0.320 m off), with odometry a gain on both logs
-// (README, "Loop closing").
-constexpr double kAcesLoopOnlineMax_m = 0.40;     // measured 0.369
-constexpr double kCsailTransMax_m = 2.3;  // measured 2.097 (2.103 without loop closing, 1.993 without coasting, 2.532)
-constexpr double kCsailMedianMax_m = 0.045;  // measured 0.037 (0.036, 0.037, 0.191)
+// Loop closing (on in real_log_options, 8 m search; README "Loop closing"): the corrected
+// keyframe trajectory (the benchmark's convention) and the poses as estimated at the time.
+// With ICP's scan odometry it closes 4 loops and is a gain over off at every neighbouring
+// parameter (0.103-0.136 m against 0.151 m); the corrected trajectory is about the online one.
+constexpr double kAcesLoopOnlineMax_m = 0.13;     // measured 0.108 (0.151 without loop closing)
+constexpr double kCsailTransMax_m = 2.3;  // measured 2.061 (the same without loop closing; histograms 2.103, 1.993 without coasting, 2.532)
+constexpr double kCsailMedianMax_m = 0.035;  // measured 0.030 (histograms 0.036, 0.037, 0.191)
 constexpr double kCsailRotMax_deg = 9.0;  // measured 8.27 (16.62)
 // With odometry its yaw change is a vehicle-motion prediction (odometry_heading_as_motion).
 constexpr double kAcesOdoHeadingTransMax_m = 0.41;  // heading prior only: measured 0.371 (0.538 without loop closing, 0.429 as continuity)
@@ -67,22 +70,32 @@ TEST(ReplayAces, WithoutOdometryStaysAtOrBelowTheMeasuredError) {
   // ... some of them from the velocity measured just before (coasting).
   EXPECT_GT(run.result.scan_odometry_coasted_x + run.result.scan_odometry_coasted_y, 0u);
   EXPECT_LT(run.result.scan_odometry_coasted_x, run.result.scan_odometry_x / 5);
+  // ICP's reference is a keyframe, replaced as the robot moves or turns (measured 917 of the
+  // 7,374 scans: stops and slow stretches keep theirs), rarely short of matches (measured 29).
+  EXPECT_GT(run.result.scan_icp_keyframes, run.result.slam_steps / 20);
+  EXPECT_LT(run.result.scan_icp_keyframes, run.result.slam_steps / 4);
+  EXPECT_LT(run.result.scan_icp_too_few_matches, run.result.slam_steps / 100);
 }
 
-TEST(ReplayAces, WithLoopClosingTheCorrectedTrajectoryBeatsTheOnlineOne) {
+TEST(ReplayAces, WithLoopClosingWithoutOdometryBeatsTheRunWithout) {
   const ReplayOptions o = real_log_options();
   EXPECT_TRUE(o.slam.loop_closing);  // on for real logs (README, "Loop closing")
+  ReplayOptions off = o;
+  set_param(off, "slam.loop_closing", 0);
   const ReplayRun run = run_replay(kDir + "aces.from-bag.clf.gz", kDir + "aces.relations", o, false);
+  const ReplayRun without = run_replay(kDir + "aces.from-bag.clf.gz", kDir + "aces.relations", off, false);
   ASSERT_TRUE(run.result.corrected);
-  ASSERT_TRUE(run.score && run.score_online);
-  ASSERT_TRUE(run.score->trans_error_mean_m && run.score_online->trans_error_mean_m);
+  ASSERT_TRUE(run.score && run.score_online && without.score);
+  ASSERT_TRUE(run.score->trans_error_mean_m && run.score_online->trans_error_mean_m && without.score->trans_error_mean_m);
   EXPECT_GE(run.result.loops_closed, 1u);
   EXPECT_GT(run.result.lines_backcorrected, 0u);
   // The chain covers the whole log at its fixed capacity.
   EXPECT_GE(run.result.keyframes_thinned, 1u);
   EXPECT_LE(*run.score_online->trans_error_mean_m, kAcesLoopOnlineMax_m);
-  // The back-correction improves on what the SLAM knew at the time.
-  EXPECT_LT(*run.score->trans_error_mean_m, *run.score_online->trans_error_mean_m);
+  // Both what the SLAM knew at the time and the corrected trajectory beat the SLAM without
+  // loop closing (measured 0.108 / 0.111 against 0.151 m).
+  EXPECT_LT(*run.score_online->trans_error_mean_m, 0.9 * *without.score->trans_error_mean_m);
+  EXPECT_LT(*run.score->trans_error_mean_m, 0.9 * *without.score->trans_error_mean_m);
   EXPECT_DOUBLE_EQ(run.score->relations_covered, 1.0);
 }
 
@@ -185,7 +198,8 @@ TEST(ReplayCsail, OdometryReadAsContinuityReLocksOntoOtherWalls) {
 
 // The infinite corridor (GMapping keyframes about 1 m apart on a nominal 1 s clock): the
 // longest straight run of the reference path (155.2 m) must not collapse. Scan odometry
-// coasting over the keyframes that see nothing across the corridor: 48.7 -> 78.2 m.
+// coasting over the keyframes that see nothing across the corridor: 48.7 -> 78.2 m; by ICP
+// from the histograms' move (keyframes 1 m apart, beyond ICP's gate from zero motion) 87.6 m.
 TEST(ReplayInfiniteCorridor, TheLongStraightRunDoesNotCollapse) {
   const std::string log = std::string(ICAM_SHARED_DIR) + "/datasets/radish-corrected/infinite-corridor-corrected.log.gz";
   const ReplayRun run = run_replay(log, std::nullopt, real_log_options(), true);
@@ -193,7 +207,7 @@ TEST(ReplayInfiniteCorridor, TheLongStraightRunDoesNotCollapse) {
   EXPECT_TRUE(run.result.nominal_clock);
   ASSERT_TRUE(run.reference);
   EXPECT_NEAR(run.reference->run.reference_length_m, 155.2, 0.1);
-  EXPECT_GE(run.reference->length_ratio, 0.45);  // measured 0.504 (78.2 m)
+  EXPECT_GE(run.reference->length_ratio, 0.52);  // measured 0.564 (87.6 m; histograms 0.504)
 }
 
 TEST(ReplayAces, WritesTheReportWithTheContractedMetrics) {
@@ -214,6 +228,23 @@ TEST(ReplayAces, WritesTheReportWithTheContractedMetrics) {
   EXPECT_EQ(m.at("slam_steps").get<int>(), 7374);
   EXPECT_EQ(m.at("map_lines").get<std::size_t>(), run.result.map.size());
   EXPECT_TRUE(m.at("run_time_s").is_number());
+  // The spans apart: every scored relation in one bin, the shares summing to one.
+  const auto& bins = m.at("by_span");
+  ASSERT_EQ(bins.size(), 3u);
+  std::size_t in_bins = 0;
+  double shares = 0.0;
+  for (const auto& b : bins) {
+    in_bins += b.at("relations_scored").get<std::size_t>();
+    shares += b.at("share_of_trans_error").get<double>();
+  }
+  EXPECT_EQ(in_bins, run.score->covered);
+  EXPECT_NEAR(shares, 1.0, 1e-9);
+  EXPECT_TRUE(bins.back().at("max_span_s").is_null());
+  // One row per scored relation, after the header.
+  std::ifstream rel(dir / "relations.csv");
+  std::size_t rows = 0;
+  for (std::string row; std::getline(rel, row);) ++rows;
+  EXPECT_EQ(rows, run.score->covered + 1);
   std::ifstream svg(dir / "map.svg");
   const std::string text((std::istreambuf_iterator<char>(svg)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("id=\"map\""), std::string::npos);
