@@ -225,6 +225,10 @@ void set_param(ReplayOptions& o, const std::string& name, double value) {
     o.scan_icp_histogram_guess = value != 0.0;
     return;
   }
+  if (name == "scan_odometry.with_odometry_heading") {
+    o.scan_odometry_with_odometry_heading = value != 0.0;
+    return;
+  }
   for (const IcpEntry& e : kIcpParams) {
     if (name != e.name) continue;
     const double v = e.degrees ? value * M_PI / 180.0 : value;
@@ -295,6 +299,7 @@ double get_param(const ReplayOptions& o, const std::string& name) {
   if (name == "prediction") return o.slam.prediction == icam::slam::Prediction::kZeroMotion ? 0.0 : 1.0;
   if (name == "scan_odometry.method") return static_cast<double>(o.scan_odometry_method);
   if (name == "scan_icp.histogram_guess") return o.scan_icp_histogram_guess ? 1.0 : 0.0;
+  if (name == "scan_odometry.with_odometry_heading") return o.scan_odometry_with_odometry_heading ? 1.0 : 0.0;
   ReplayOptions copy = o;  // the tables' accessors take a mutable struct
   for (const IcpEntry& e : kIcpParams) {
     if (name != e.name) continue;
@@ -324,7 +329,8 @@ std::vector<std::string> param_names() {
                                 "scan_odometry.grazing_incidence_deg", "scan_odometry.neighbour_points",
                                 "scan_odometry.count_isolated", "scan_odometry.coast_s",
                                 "scan_odometry.collinear_ratio", "odometry_heading_as_motion",
-                                "heading.track_rotation", "scan_odometry.method", "scan_icp.histogram_guess"};
+                                "heading.track_rotation", "scan_odometry.method", "scan_icp.histogram_guess",
+                                "scan_odometry.with_odometry_heading"};
   for (const IcpEntry& e : kIcpParams) out.push_back(e.name);
   for (const ParamEntry& e : kParams) out.push_back(e.name);
   return out;
@@ -448,7 +454,10 @@ ReplayResult replay_offline(const CarmenLog& log, const ReplayOptions& o) {
   auto translation = std::make_unique<icam::slam::StandaloneScanTranslationTracker<>>(o.scan_translation);
   auto icp = std::make_unique<icam::slam::StandaloneScanIcpTracker<>>(o.scan_icp);
   const bool use_icp = o.scan_odometry_method == ReplayOptions::ScanOdometryMethod::kIcp;
-  const bool scan_odometry = o.scan_odometry && !o.use_odometry;
+  // With the odometry's heading only, the laser odometry may still give the position
+  // (scan_odometry_with_odometry_heading: the UAV's case, a gyro and the laser).
+  const bool scan_odometry =
+      o.scan_odometry && (!o.use_odometry || (!o.odometry_position_prior && o.scan_odometry_with_odometry_heading));
   ConvertedScan buf;
   heading->reset(static_cast<float>(r.initial_yaw_rad));
   slam->reset(icam::slam::Pose2{0.0f, 0.0f, static_cast<float>(r.initial_yaw_rad)});
@@ -507,15 +516,7 @@ ReplayResult replay_offline(const CarmenLog& log, const ReplayOptions& o) {
     const bool update_map = now_s - last_map_s >= o.map_period_s;
     if (update_map) last_map_s = now_s;
     icam::slam::StepResult s;
-    static const char* mix = std::getenv("ICAM_TMP_MIX");
-    if (mix && mix[0] == 'A' && i > r.start_scan) {
-      const icam::slam::MotionPrior prior = odometry_prior(log.scans[i - 1].odom, m.odom, yaw_before);
-      s = slam->step(buf.scan, h.yaw_rad, buf.scan.stamp_ms, update_map, prior);
-    } else if (mix && mix[0] == 'B' && i > r.start_scan) {
-      const icam::slam::ScanIcpResult ir = icp->measure(buf.scan, h.yaw_rad, buf.scan.stamp_ms);
-      icam::slam::MotionPrior prior{ir.translation.x.move_m, ir.translation.y.move_m, ir.translation.x.valid, ir.translation.y.valid};
-      s = slam->step(buf.scan, h.yaw_rad, buf.scan.stamp_ms, update_map, prior);
-    } else if (o.use_odometry && o.odometry_position_prior && i > r.start_scan) {
+    if (o.use_odometry && o.odometry_position_prior && i > r.start_scan) {
       const icam::slam::MotionPrior prior = odometry_prior(log.scans[i - 1].odom, m.odom, yaw_before);
       s = slam->step(buf.scan, h.yaw_rad, buf.scan.stamp_ms, update_map, prior);
     } else if (scan_odometry) {

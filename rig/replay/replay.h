@@ -90,6 +90,11 @@ struct ReplayOptions {
   // ICP starts from the histograms' displacement on each axis they measured
   // (`scan_icp.histogram_guess`, ScanIcpTracker::measure's guess).
   bool scan_icp_histogram_guess = true;
+  // With `--odometry --odometry-heading-only`, the laser odometry is the position prior
+  // (`scan_odometry.with_odometry_heading`; off: the heading prior alone, as the board has it
+  // through the wire): the odometry's yaw change stands in for a gyro, so this is the UAV's
+  // sensor set, the IMU's yaw and the laser. It measures what the scans' own heading costs.
+  bool scan_odometry_with_odometry_heading = false;
   // The map is updated when at least this much log time has passed since its last update
   // [s], 0 .. 5 (0: every scan). The paper's SLAM board: 1 Hz.
   double map_period_s = 1.0;

@@ -39,6 +39,9 @@ constexpr double kCsailMedianMax_m = 0.035;  // measured 0.030 (histograms 0.036
 constexpr double kCsailRotMax_deg = 9.0;  // measured 8.27 (16.62)
 // With odometry its yaw change is a vehicle-motion prediction (odometry_heading_as_motion).
 constexpr double kAcesOdoHeadingTransMax_m = 0.41;  // heading prior only: measured 0.371 (0.538 without loop closing, 0.429 as continuity)
+// The odometry's heading with the laser odometry's position (a gyro and the laser, the UAV's
+// sensors): measured 0.059 (0.064 without loop closing; the scans' own heading: 0.111).
+constexpr double kAcesGyroLaserTransMax_m = 0.07;
 constexpr double kAcesOdoRotMax_deg = 0.9;  // measured 0.82 (heading prior, with or without position prior)
 constexpr double kAcesOdoTransMax_m = 0.075;  // heading + position prior: measured 0.066 (0.108 without loop closing)
 constexpr double kAcesOdoMedianMax_m = 0.045;  // measured 0.036 (0.037)
@@ -139,6 +142,22 @@ TEST(ReplayAces, WithOdometryHeadingPriorOnlyStaysAtOrBelowTheMeasuredError) {
   EXPECT_DOUBLE_EQ(run.score->relations_covered, 1.0);
   EXPECT_LE(*run.score->trans_error_mean_m, kAcesOdoHeadingTransMax_m);
   EXPECT_LE(*run.score->rot_error_mean_deg, kAcesOdoRotMax_deg);
+}
+
+TEST(ReplayAces, WithTheOdometrysHeadingAndTheLaserOdometrysPositionStaysAtOrBelowTheMeasuredError) {
+  ReplayOptions o = real_log_options();
+  o.use_odometry = true;
+  o.odometry_position_prior = false;
+  o.scan_odometry_with_odometry_heading = true;
+  const ReplayRun run = run_replay(kDir + "aces.from-bag.clf.gz", kDir + "aces.relations", o, false);
+  ASSERT_TRUE(run.score && run.score->trans_error_mean_m);
+  EXPECT_DOUBLE_EQ(run.score->relations_covered, 1.0);
+  EXPECT_GT(run.result.scan_odometry_x, run.result.slam_steps / 2);  // the laser gives the position
+  EXPECT_LE(*run.score->trans_error_mean_m, kAcesGyroLaserTransMax_m);
+  EXPECT_LE(*run.score->rot_error_mean_deg, kAcesOdoRotMax_deg);
+  // Better than either half: the odometry's heading alone, the scans' heading with the laser.
+  EXPECT_LT(*run.score->trans_error_mean_m, kAcesOdoHeadingTransMax_m);
+  EXPECT_LT(*run.score->trans_error_mean_m, kAcesTransMax_m);
 }
 
 TEST(ReplayAces, WithOdometryPositionPriorStaysAtOrBelowTheMeasuredError) {
