@@ -225,6 +225,16 @@ void set_param(ReplayOptions& o, const std::string& name, double value) {
     o.scan_icp_histogram_guess = value != 0.0;
     return;
   }
+  if (name == "scan_icp.heading") {
+    o.scan_icp_heading = value != 0.0;
+    return;
+  }
+  if (name == "scan_icp.heading_gain") {
+    if (!(value >= 0.0 && value <= 1.0))
+      throw std::invalid_argument("scan_icp.heading_gain: 0 .. 1, not " + std::to_string(value));
+    o.scan_icp_heading_gain = value;
+    return;
+  }
   if (name == "scan_odometry.with_odometry_heading") {
     o.scan_odometry_with_odometry_heading = value != 0.0;
     return;
@@ -300,6 +310,8 @@ double get_param(const ReplayOptions& o, const std::string& name) {
   if (name == "scan_odometry.method") return static_cast<double>(o.scan_odometry_method);
   if (name == "scan_icp.histogram_guess") return o.scan_icp_histogram_guess ? 1.0 : 0.0;
   if (name == "scan_odometry.with_odometry_heading") return o.scan_odometry_with_odometry_heading ? 1.0 : 0.0;
+  if (name == "scan_icp.heading") return o.scan_icp_heading ? 1.0 : 0.0;
+  if (name == "scan_icp.heading_gain") return o.scan_icp_heading_gain;
   ReplayOptions copy = o;  // the tables' accessors take a mutable struct
   for (const IcpEntry& e : kIcpParams) {
     if (name != e.name) continue;
@@ -330,7 +342,7 @@ std::vector<std::string> param_names() {
                                 "scan_odometry.count_isolated", "scan_odometry.coast_s",
                                 "scan_odometry.collinear_ratio", "odometry_heading_as_motion",
                                 "heading.track_rotation", "scan_odometry.method", "scan_icp.histogram_guess",
-                                "scan_odometry.with_odometry_heading"};
+                                "scan_odometry.with_odometry_heading", "scan_icp.heading", "scan_icp.heading_gain"};
   for (const IcpEntry& e : kIcpParams) out.push_back(e.name);
   for (const ParamEntry& e : kParams) out.push_back(e.name);
   return out;
@@ -387,6 +399,13 @@ ReplayOptions real_log_options() {
   // 0.052 m, the mean 0.320 -> 0.151 m; CSAIL 2.103 -> 2.061 m; the infinite corridor
   // 78.2 -> 87.6 m.
   o.scan_odometry_method = ReplayOptions::ScanOdometryMethod::kIcp;
+  // ICP's rotation in the heading, pulled towards a wall peak by half its difference
+  // (README, "The heading from ICP's rotation"): ACES rotational error 1.37 -> 1.08 deg
+  // (relations <= 2 s 1.10 -> 0.88 deg), relations <= 2 s 0.049 -> 0.046 m, the mean 0.111 ->
+  // 0.079 m with loop closing (gains 1 / 0.5 / 0.3 / 0.2 / 0.1: 0.077 / 0.079 / 0.093 /
+  // 0.074 / 0.081 m); CSAIL 2.061 -> 1.992 m; the corridor 87.6 -> 87.7 m.
+  o.scan_icp_heading = true;
+  o.scan_icp_heading_gain = 0.5;
   // Loop closing with back-correction (target/slam loop_closure.h), on here (off on the
   // board): with the corridor's opposite wall read as an alias, the chain pinned where the
   // pose was put on old lines, and the drift gate, it is a gain with odometry on both logs
@@ -484,6 +503,10 @@ ReplayResult replay_offline(const CarmenLog& log, const ReplayOptions& o) {
   const auto wall_start = std::chrono::steady_clock::now();
   double last_map_s = -std::numeric_limits<double>::infinity();
   double yaw_rate_radps = 0.0;
+  // scan_icp.heading: the yaw used at the previous scan (the heading fused with ICP's
+  // rotation), where the next prediction starts.
+  const bool icp_heading = scan_odometry && use_icp && o.scan_icp_heading;
+  float yaw_used = static_cast<float>(r.initial_yaw_rad);
   for (; i < log.scans.size(); ++i) {
     const LaserMessage& m = log.scans[i];
     convert_scan(m, o, buf);
@@ -496,7 +519,9 @@ ReplayResult replay_offline(const CarmenLog& log, const ReplayOptions& o) {
     icam::heading::HeadingResult h;
     const double now_s = clock_s(i);
     const double dt_s = i > r.start_scan ? now_s - clock_s(i - 1) : 0.0;
-    const float yaw_before = heading->yaw_rad();
+    const float yaw_before = icp_heading ? yaw_used : heading->yaw_rad();
+    icam::slam::ScanIcpResult icp_first;
+    bool icp_done = false;
     if (o.use_odometry && i > r.start_scan) {
       const double dyaw = wrap_pi(m.odom.theta_rad - log.scans[i - 1].odom.theta_rad);
       h = heading->update(buf.scan, yaw_before + static_cast<float>(dyaw),
@@ -509,6 +534,31 @@ ReplayResult replay_offline(const CarmenLog& log, const ReplayOptions& o) {
     } else {
       h = heading->update(buf.scan);
     }
+    if (icp_heading && i > r.start_scan) {
+      // ICP right after the heading; its rotation refinement against the keyframe (whose yaw
+      // is the one used at the keyframe's own scan) is the yaw chained from keyframe to
+      // keyframe, which the heading's measurement (a wall peak) pulls towards itself by the
+      // gain. Without a peak the chained yaw alone.
+      // Without a wall peak the heading is the measured turn between scans, which is noisy in
+      // sparse scenes: ICP starts from the chained yaw and from it, the better match kept.
+      const float chain_start = yaw_before;
+      const float heading_yaw0 = h.yaw_rad;
+      icam::slam::ScanTranslation guess;
+      if (o.scan_icp_histogram_guess) guess = translation->measure(buf.scan, heading_yaw0, buf.scan.stamp_ms);
+      icp_first = icp->measure(buf.scan, h.valid ? heading_yaw0 : chain_start, buf.scan.stamp_ms,
+                               o.scan_icp_histogram_guess ? &guess : nullptr, h.valid ? nullptr : &heading_yaw0);
+      const float heading_yaw = h.valid ? heading_yaw0 : icp_first.start_yaw_rad;
+      icp_done = true;
+      const bool rotation_measured = icp_first.status == icam::slam::IcpStatus::kMatched &&
+                                     std::abs(icp_first.rotation_rad) < 0.9f * o.scan_icp.max_rotation_rad;
+      if (rotation_measured) {
+        const float chained = heading_yaw + icp_first.rotation_rad;
+        h.yaw_rad = h.valid ? chained + static_cast<float>(o.scan_icp_heading_gain * wrap_pi(heading_yaw - chained))
+                            : chained;
+      }
+      if (icp_first.keyframe_replaced) icp->turn_keyframe(static_cast<float>(wrap_pi(h.yaw_rad - heading_yaw)));
+    }
+    yaw_used = h.yaw_rad;
     if (h.valid && dt_s > 0.0)
       yaw_rate_radps += o.heading_rate_gain * ((h.yaw_rad - yaw_before) / dt_s - yaw_rate_radps);
     else if (!h.valid)
@@ -521,7 +571,9 @@ ReplayResult replay_offline(const CarmenLog& log, const ReplayOptions& o) {
       s = slam->step(buf.scan, h.yaw_rad, buf.scan.stamp_ms, update_map, prior);
     } else if (scan_odometry) {
       icam::slam::ScanTranslation t;
-      if (use_icp) {
+      if (icp_done) {
+        t = icp_first.translation;
+      } else if (use_icp) {
         icam::slam::ScanTranslation guess;
         if (o.scan_icp_histogram_guess) guess = translation->measure(buf.scan, h.yaw_rad, buf.scan.stamp_ms);
         const icam::slam::ScanIcpResult ir =

@@ -90,6 +90,17 @@ struct ReplayOptions {
   // ICP starts from the histograms' displacement on each axis they measured
   // (`scan_icp.histogram_guess`, ScanIcpTracker::measure's guess).
   bool scan_icp_histogram_guess = true;
+  // ICP's rotation in the heading (`scan_icp.heading`): ICP runs right after the heading
+  // estimator, and its rotation refinement against the keyframe gives the yaw chained from
+  // keyframe to keyframe (each keyframe turned to the yaw used at its scan:
+  // ScanIcpTracker::turn_keyframe); a wall peak's measurement pulls it towards itself by
+  // `scan_icp.heading_gain` (0 .. 1; 1: the measurement as it is), and without a peak the
+  // chained yaw stands alone: the turn measured between scans (track_rotation) is noisy in
+  // sparse scenes and random-walks while the vehicle stands (ACES scans 6120-6320, 30 s:
+  // 10-20 degrees). ICP then starts from both the chained yaw and that turn's, beyond its
+  // +-3 degree refinement, and keeps the better match. Off: the heading estimator's yaw.
+  bool scan_icp_heading = false;
+  double scan_icp_heading_gain = 1.0;
   // With `--odometry --odometry-heading-only`, the laser odometry is the position prior
   // (`scan_odometry.with_odometry_heading`; off: the heading prior alone, as the board has it
   // through the wire): the odometry's yaw change stands in for a gyro, so this is the UAV's

@@ -251,6 +251,9 @@ Json replay_report_json(const ReplayRun& run) {
                       {"scan_odometry_min_quality", o.scan_translation.min_quality},
                       {"scan_odometry_coast_s", o.scan_translation.coast_s},
                       {"scan_odometry_collinear_ratio", o.scan_translation.collinear_ratio},
+                      {"scan_icp_heading", o.scan_icp_heading && o.scan_odometry && !o.use_odometry &&
+                                               o.scan_odometry_method == ReplayOptions::ScanOdometryMethod::kIcp},
+                      {"scan_icp_heading_gain", o.scan_icp_heading_gain},
                       {"scan_odometry_method", o.scan_odometry_method == ReplayOptions::ScanOdometryMethod::kIcp ? "icp" : "histogram"},
                       {"odometry_heading_as_motion", o.use_odometry && o.odometry_heading_as_motion},
                       {"heading_rate_decay", o.heading_rate_decay},

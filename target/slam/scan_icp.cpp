@@ -297,7 +297,22 @@ ScanIcpTracker::Solve ScanIcpTracker::solve(float tx_m, float ty_m) const {
   return out;
 }
 
-ScanIcpResult ScanIcpTracker::measure(const Scan& scan, float yaw_rad, uint32_t now_ms, const ScanTranslation* guess) {
+void ScanIcpTracker::turn_keyframe(float delta_rad) {
+  if (!has_keyframe_ || !isfinite(delta_rad)) return;
+  const float c = cosf(delta_rad), s = sinf(delta_rad);
+  for (uint16_t i = 0; i < ref_count_; ++i) {
+    IcpReferencePoint& r = reference_.beams[i];
+    if (!r.valid) continue;
+    r.p = Point2{c * r.p.x_m - s * r.p.y_m, s * r.p.x_m + c * r.p.y_m};
+    r.normal = Point2{c * r.normal.x_m - s * r.normal.y_m, s * r.normal.x_m + c * r.normal.y_m};
+  }
+  ref_yaw_rad_ += delta_rad;
+  ref_first_rad_ += delta_rad;
+}
+
+ScanIcpResult ScanIcpTracker::measure(const Scan& scan, float yaw_in_rad, uint32_t now_ms, const ScanTranslation* guess,
+                                     const float* other_yaw_rad) {
+  float yaw_rad = yaw_in_rad;
   ScanIcpResult out;
   if (scan.range_mm == nullptr || scan.count == 0 || !(fabsf(scan.angle_step_rad) > 0.0f) ||
       !isfinite(scan.angle_step_rad) || !isfinite(scan.angle_first_rad) || !isfinite(yaw_rad) ||
@@ -341,6 +356,20 @@ ScanIcpResult ScanIcpTracker::measure(const Scan& scan, float yaw_rad, uint32_t 
       if (other.inlier_weight > sol.inlier_weight) sol = other;
     }
   }
+  if (other_yaw_rad != nullptr && isfinite(*other_yaw_rad) &&
+      fabsf(wrap_pi(*other_yaw_rad - yaw_rad)) > 0.5f * params_.max_rotation_rad) {
+    // A second start in rotation (beyond the refinement's reach): the better match is kept.
+    bool other_truncated = false;
+    fill_points(scan, *other_yaw_rad, other_truncated);
+    const Solve other = solve(predicted[0], predicted[1]);
+    if (other.inlier_weight > sol.inlier_weight) {
+      sol = other;
+      yaw_rad = *other_yaw_rad;
+    } else {
+      fill_points(scan, yaw_rad, other_truncated);
+    }
+  }
+  out.start_yaw_rad = yaw_rad;
   out.matches = sol.matches;
   out.iterations = sol.iterations;
   out.rotation_rad = sol.rot_rad;

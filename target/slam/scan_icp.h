@@ -165,6 +165,7 @@ struct ScanIcpResult {
   float information_x = 0.0f;   // marginal information per axis (min_axis_information)
   float information_y = 0.0f;
   float rotation_rad = 0.0f;    // the rotation refinement found (not applied to the yaw)
+  float start_yaw_rad = 0.0f;   // the yaw the refinement is relative to (yaw_rad or other_yaw_rad)
   bool keyframe_replaced = false;
   bool truncated = false;       // the scan had more values than a buffer holds (rest dropped)
   bool beyond_bound_x = false;  // a solution beyond the speed bound, refused on that axis
@@ -186,7 +187,19 @@ class ScanIcpTracker {
   // its gate of the answer, and keyframes 1 m apart (the Radish logs) or a sudden stop are
   // beyond it; the histograms themselves are biased by grazing walls, so the start whose
   // solution matches better (more inlier weight at the final gate) is kept.
-  ScanIcpResult measure(const Scan& scan, float yaw_rad, uint32_t now_ms, const ScanTranslation* guess = nullptr);
+  // other_yaw_rad (optional): a second start in rotation, used when it is more than half
+  // the refinement's bound from yaw_rad (a turn measured otherwise that the refinement could
+  // not reach); the start whose solution matches better is kept, and the result's
+  // start_yaw_rad says which the refinement is relative to (and the yaw a keyframe taken now
+  // has).
+  ScanIcpResult measure(const Scan& scan, float yaw_rad, uint32_t now_ms, const ScanTranslation* guess = nullptr,
+                        const float* other_yaw_rad = nullptr);
+
+  // The keyframe turned by delta_rad about its own position: for a caller that knows the
+  // yaw of the scan that just became the keyframe better after measure() (rig/replay fuses
+  // the refined rotation with the heading's measurement), so that the next scans' rotation
+  // refinements are relative to that yaw. Nothing without a keyframe.
+  void turn_keyframe(float delta_rad);
 
   const ScanIcpParams& params() const { return params_; }
   uint32_t keyframes() const { return keyframes_; }  // keyframes taken since construction

@@ -26,17 +26,20 @@ const std::string kDir = std::string(ICAM_SHARED_DIR) + "/datasets/kuemmerle2009
 // The mean is chaotic in the parameters: one scan_icp.* parameter away from its default it is
 // 0.15-0.41 m (rig/replay/README.md, "Scan odometry by ICP: the landscape"); a change that
 // moves it past the guard may be that landscape, not a regression: check the <= 2 s relations.
-constexpr double kAcesTransMax_m = 0.13;  // measured 0.111 with loop closing (0.151 without; histograms 0.320, 0.502 without coasting, 1.157 before scan odometry)
-constexpr double kAcesMedianMax_m = 0.045;  // measured 0.040 (0.039; histograms 0.050, 0.054, 0.234)
-constexpr double kAcesRotMax_deg = 1.5;  // measured 1.37 (3.70)
+constexpr double kAcesTransMax_m = 0.09;  // measured 0.079 with ICP's rotation in the heading (0.111 without it; 0.151 without loop closing; histograms 0.320, 0.502 without coasting, 1.157 before scan odometry)
+constexpr double kAcesMedianMax_m = 0.045;  // measured 0.036 (0.040, 0.039; histograms 0.050, 0.054, 0.234)
+constexpr double kAcesRotMax_deg = 1.2;  // measured 1.08 with ICP's rotation in the heading (1.37 without, 3.70 before the measured turn)
 // Loop closing (on in real_log_options, 8 m search; README "Loop closing"): the corrected
 // keyframe trajectory (the benchmark's convention) and the poses as estimated at the time.
 // With ICP's scan odometry it closes 4 loops and is a gain over off at every neighbouring
 // parameter (0.103-0.136 m against 0.151 m); the corrected trajectory is about the online one.
-constexpr double kAcesLoopOnlineMax_m = 0.13;     // measured 0.108 (0.151 without loop closing)
-constexpr double kCsailTransMax_m = 2.3;  // measured 2.061 (the same without loop closing; histograms 2.103, 1.993 without coasting, 2.532)
+constexpr double kAcesLoopOnlineMax_m = 0.09;     // measured 0.078 (0.108 without ICP's rotation in the heading, 0.151 without loop closing)
+constexpr double kCsailTransMax_m = 2.3;  // measured 1.992 (2.061 without ICP's rotation in the heading, the same without loop closing; histograms 2.103, 1.993 without coasting, 2.532)
 constexpr double kCsailMedianMax_m = 0.035;  // measured 0.030 (histograms 0.036, 0.037, 0.191)
-constexpr double kCsailRotMax_deg = 9.0;  // measured 8.27 (16.62)
+// Measured 9.62 with ICP's rotation in the heading (8.27 without, 16.62 before the measured
+// turn): the relations <= 2 s improve (1.54 -> 1.38 deg), the 126 over 20 s are lost either
+// way (64 / 78 deg: the heading slips among CSAIL's wall families without odometry).
+constexpr double kCsailRotMax_deg = 10.0;
 // With odometry its yaw change is a vehicle-motion prediction (odometry_heading_as_motion).
 constexpr double kAcesOdoHeadingTransMax_m = 0.41;  // heading prior only: measured 0.371 (0.538 without loop closing, 0.429 as continuity)
 // The odometry's heading with the laser odometry's position (a gyro and the laser, the UAV's

@@ -300,5 +300,63 @@ TEST(ScanIcp, ACoarseGuessReachesAMoveBeyondTheGate) {
   EXPECT_FALSE(v.translation.x.valid && std::fabs(v.translation.x.move_m - 1.0) < 0.01);
 }
 
+// A keyframe taken with a yaw 2 deg off and then turned by -2 deg (turn_keyframe: the caller
+// learnt the scan's yaw afterwards) carries the true yaw: the next scan, at the same pose and
+// given its true yaw, needs no refinement. Not turned, the refinement takes the scan onto
+// the keyframe's wrong yaw.
+TEST(ScanIcp, ATurnedKeyframeCarriesTheYawItWasTurnedTo) {
+  const World w = room();
+  std::mt19937 rng(38);
+  const float off_rad = static_cast<float>(2.0 * kDegToRad);
+  SimScan a, b;
+  make_scan(w, 0.5, 0.3, 0.0, sick_40m(), rng, 0, a);
+  make_scan(w, 0.5, 0.3, 0.0, sick_40m(), rng, kPeriodMs, b);
+  StandaloneScanIcpTracker<> turned;
+  (void)turned.measure(a.scan, off_rad, 0);
+  turned.turn_keyframe(-off_rad);
+  const ScanIcpResult r = turned.measure(b.scan, 0.0f, kPeriodMs);
+  ASSERT_EQ(r.status, IcpStatus::kMatched);
+  EXPECT_NEAR(r.rotation_rad, 0.0, 0.2 * kDegToRad);
+  EXPECT_NEAR(r.translation.x.move_m, 0.0, 0.01);
+  EXPECT_NEAR(r.translation.y.move_m, 0.0, 0.01);
+
+  StandaloneScanIcpTracker<> kept;
+  (void)kept.measure(a.scan, off_rad, 0);
+  const ScanIcpResult k = kept.measure(b.scan, 0.0f, kPeriodMs);
+  ASSERT_EQ(k.status, IcpStatus::kMatched);
+  EXPECT_NEAR(k.rotation_rad, off_rad, 0.3 * kDegToRad);
+
+  // Without a keyframe nothing happens (and nothing breaks).
+  StandaloneScanIcpTracker<> none;
+  none.turn_keyframe(0.1f);
+  EXPECT_EQ(none.measure(a.scan, 0.0f, 0).status, IcpStatus::kFirstScan);
+}
+
+// A turn of 8 deg the given yaw does not know is beyond the +-3 deg refinement; a second yaw
+// start near it (the heading's measured turn) reaches it, and the result says which start
+// the refinement is relative to. From the given yaw alone the turn is not found.
+TEST(ScanIcp, ASecondYawStartReachesATurnBeyondTheRefinement) {
+  const World w = room();
+  std::mt19937 rng(39);
+  const double turn_rad = 8.0 * kDegToRad;
+  SimScan a, b;
+  make_scan(w, 0.0, 0.0, 0.0, sick_40m(), rng, 0, a);
+  make_scan(w, 0.05, 0.0, turn_rad, sick_40m(), rng, kPeriodMs, b);
+  StandaloneScanIcpTracker<> t;
+  (void)t.measure(a.scan, 0.0f, 0);
+  const float other_rad = static_cast<float>(7.0 * kDegToRad);
+  const ScanIcpResult r = t.measure(b.scan, 0.0f, kPeriodMs, nullptr, &other_rad);
+  ASSERT_EQ(r.status, IcpStatus::kMatched);
+  EXPECT_FLOAT_EQ(r.start_yaw_rad, other_rad);
+  EXPECT_NEAR(r.start_yaw_rad + r.rotation_rad, turn_rad, 0.2 * kDegToRad);
+  EXPECT_NEAR(r.translation.x.move_m, 0.05, 0.01);
+
+  StandaloneScanIcpTracker<> u;
+  (void)u.measure(a.scan, 0.0f, 0);
+  const ScanIcpResult v = u.measure(b.scan, 0.0f, kPeriodMs);
+  EXPECT_FLOAT_EQ(v.start_yaw_rad, 0.0f);
+  EXPECT_GT(std::fabs(v.start_yaw_rad + v.rotation_rad - turn_rad), 1.0 * kDegToRad);
+}
+
 }  // namespace
 }  // namespace icam::slam
