@@ -505,8 +505,22 @@ ReplayResult replay_offline(const CarmenLog& log, const ReplayOptions& o) {
   double yaw_rate_radps = 0.0;
   // scan_icp.heading: the yaw used at the previous scan (the heading fused with ICP's
   // rotation), where the next prediction starts.
-  const bool icp_heading = scan_odometry && use_icp && o.scan_icp_heading;
+  // Not with the odometry's heading (scan_odometry_with_odometry_heading measures that heading
+  // as it is).
+  const bool icp_heading = scan_odometry && use_icp && o.scan_icp_heading && !o.use_odometry;
   float yaw_used = static_cast<float>(r.initial_yaw_rad);
+  // One ICP measurement, counted; the histograms' move (in the heading's yaw) as the second
+  // start in translation when asked, other_yaw_rad as the second start in rotation.
+  auto measure_icp = [&](float yaw_rad, float heading_yaw_rad, const float* other_yaw_rad) {
+    const icam::slam::Scan& scan = buf.scan;
+    icam::slam::ScanTranslation guess;
+    if (o.scan_icp_histogram_guess) guess = translation->measure(scan, heading_yaw_rad, scan.stamp_ms);
+    const icam::slam::ScanIcpResult ir =
+        icp->measure(scan, yaw_rad, scan.stamp_ms, o.scan_icp_histogram_guess ? &guess : nullptr, other_yaw_rad);
+    r.scan_icp_too_few_matches += ir.status == icam::slam::IcpStatus::kTooFewMatches ? 1 : 0;
+    r.scan_icp_beyond_bound += (ir.beyond_bound_x ? 1 : 0) + (ir.beyond_bound_y ? 1 : 0);
+    return ir;
+  };
   for (; i < log.scans.size(); ++i) {
     const LaserMessage& m = log.scans[i];
     convert_scan(m, o, buf);
@@ -538,16 +552,13 @@ ReplayResult replay_offline(const CarmenLog& log, const ReplayOptions& o) {
       // ICP right after the heading; its rotation refinement against the keyframe (whose yaw
       // is the one used at the keyframe's own scan) is the yaw chained from keyframe to
       // keyframe, which the heading's measurement (a wall peak) pulls towards itself by the
-      // gain. Without a peak the chained yaw alone.
-      // Without a wall peak the heading is the measured turn between scans, which is noisy in
-      // sparse scenes: ICP starts from the chained yaw and from it, the better match kept.
-      const float chain_start = yaw_before;
-      const float heading_yaw0 = h.yaw_rad;
-      icam::slam::ScanTranslation guess;
-      if (o.scan_icp_histogram_guess) guess = translation->measure(buf.scan, heading_yaw0, buf.scan.stamp_ms);
-      icp_first = icp->measure(buf.scan, h.valid ? heading_yaw0 : chain_start, buf.scan.stamp_ms,
-                               o.scan_icp_histogram_guess ? &guess : nullptr, h.valid ? nullptr : &heading_yaw0);
-      const float heading_yaw = h.valid ? heading_yaw0 : icp_first.start_yaw_rad;
+      // gain. Without a peak the chained yaw alone; the heading is then the measured turn
+      // between scans, noisy in sparse scenes, so ICP starts from the chained yaw (the
+      // previous one used) and from the heading's, and keeps the better match.
+      const float measured_yaw = h.yaw_rad;
+      icp_first = h.valid ? measure_icp(measured_yaw, measured_yaw, nullptr)
+                          : measure_icp(yaw_before, measured_yaw, &measured_yaw);
+      const float heading_yaw = h.valid ? measured_yaw : icp_first.start_yaw_rad;
       icp_done = true;
       const bool rotation_measured = icp_first.status == icam::slam::IcpStatus::kMatched &&
                                      std::abs(icp_first.rotation_rad) < 0.9f * o.scan_icp.max_rotation_rad;
@@ -574,13 +585,7 @@ ReplayResult replay_offline(const CarmenLog& log, const ReplayOptions& o) {
       if (icp_done) {
         t = icp_first.translation;
       } else if (use_icp) {
-        icam::slam::ScanTranslation guess;
-        if (o.scan_icp_histogram_guess) guess = translation->measure(buf.scan, h.yaw_rad, buf.scan.stamp_ms);
-        const icam::slam::ScanIcpResult ir =
-            icp->measure(buf.scan, h.yaw_rad, buf.scan.stamp_ms, o.scan_icp_histogram_guess ? &guess : nullptr);
-        t = ir.translation;
-        r.scan_icp_too_few_matches += ir.status == icam::slam::IcpStatus::kTooFewMatches ? 1 : 0;
-        r.scan_icp_beyond_bound += (ir.beyond_bound_x ? 1 : 0) + (ir.beyond_bound_y ? 1 : 0);
+        t = measure_icp(h.yaw_rad, h.yaw_rad, nullptr).translation;
       } else {
         t = translation->measure(buf.scan, h.yaw_rad, buf.scan.stamp_ms);
       }

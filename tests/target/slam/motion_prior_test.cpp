@@ -29,12 +29,7 @@ double stop_and_go_x(int k) {
 }
 
 // A corridor longer than the reach: its walls measure y, nothing measures x.
-World long_corridor() {
-  World w;
-  w.add(-50.0, -2.0, 80.0, -2.0);
-  w.add(-50.0, 2.0, 80.0, 2.0);
-  return w;
-}
+World long_corridor() { return test::corridor_world(2.0, -50.0, 80.0); }
 
 ScanSpec corridor_spec() {
   ScanSpec spec;

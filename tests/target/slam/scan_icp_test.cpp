@@ -44,12 +44,7 @@ World room() {
 }
 
 // Side walls at y = +-1.5 m, 100 m long: nothing across x.
-World featureless_corridor() {
-  World w;
-  w.add(-50.0, -1.5, 50.0, -1.5);
-  w.add(-50.0, 1.5, 50.0, 1.5);
-  return w;
-}
+World featureless_corridor() { return test::corridor_world(1.5, -50.0, 50.0); }
 
 // The same with its far end 16 m ahead of the start, a wall 3 m wide across it.
 World corridor_with_far_end() {

@@ -44,12 +44,7 @@ World corridor_with_recesses() {
   return w;
 }
 
-World featureless_corridor() {
-  World w;
-  w.add(-50.0, -1.5, 80.0, -1.5);
-  w.add(-50.0, 1.5, 80.0, 1.5);
-  return w;
-}
+World featureless_corridor() { return test::corridor_world(1.5, -50.0, 80.0); }
 
 ScanSpec sick_8m() {
   ScanSpec spec = ScanSpec::sick180();  // 181 beams over 180 deg, 8 m

@@ -53,6 +53,13 @@ void make_scan(const World& world, double x_m, double y_m, double yaw_rad, const
   out.scan.range_max_mm = spec.range_max_mm;
 }
 
+World corridor_world(double half_width_m, double from_x_m, double to_x_m) {
+  World w;
+  w.add(from_x_m, -half_width_m, to_x_m, -half_width_m);
+  w.add(from_x_m, half_width_m, to_x_m, half_width_m);
+  return w;
+}
+
 World ring_world() {
   World w;
   w.add_box(-2.0, -2.0, 13.0, 9.0);

@@ -68,4 +68,8 @@ void make_scan(const World& world, double x_m, double y_m, double yaw_rad, const
 // (0, 0) is in the corridor's middle.
 World ring_world();
 
+// A straight corridor along x: two side walls at y = +-half_width_m from x = from_x_m to
+// to_x_m, nothing across it (its length is what scans cannot measure).
+World corridor_world(double half_width_m, double from_x_m, double to_x_m);
+
 }  // namespace icam::slam::test
