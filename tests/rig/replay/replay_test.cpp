@@ -81,6 +81,7 @@ TEST(ReplayAces, WithoutOdometryStaysAtOrBelowTheMeasuredError) {
   EXPECT_GT(run.result.scan_icp_keyframes, run.result.slam_steps / 20);
   EXPECT_LT(run.result.scan_icp_keyframes, run.result.slam_steps / 4);
   EXPECT_LT(run.result.scan_icp_too_few_matches, run.result.slam_steps / 100);
+  EXPECT_GT(run.result.scan_icp_too_few_matches, 0u);  // counted on every ICP path (measured 15)
 }
 
 TEST(ReplayAces, WithLoopClosingWithoutOdometryBeatsTheRunWithout) {
