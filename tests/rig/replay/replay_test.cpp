@@ -77,7 +77,8 @@ TEST(ReplayAces, WithoutOdometryStaysAtOrBelowTheMeasuredError) {
   EXPECT_GT(run.result.scan_odometry_coasted_x + run.result.scan_odometry_coasted_y, 0u);
   EXPECT_LT(run.result.scan_odometry_coasted_x, run.result.scan_odometry_x / 5);
   // ICP's reference is a keyframe, replaced as the robot moves or turns (measured 917 of the
-  // 7,374 scans: stops and slow stretches keep theirs), rarely short of matches (measured 29).
+  // 7,374 scans before ICP's rotation in the heading, 825 with it: stops and slow stretches keep
+  // theirs), rarely short of matches (measured 29, 15).
   EXPECT_GT(run.result.scan_icp_keyframes, run.result.slam_steps / 20);
   EXPECT_LT(run.result.scan_icp_keyframes, run.result.slam_steps / 4);
   EXPECT_LT(run.result.scan_icp_too_few_matches, run.result.slam_steps / 100);
